@@ -1,0 +1,14 @@
+# NFQ (Riedmiller 2005): fitted Q iteration with a neural network, discrete actions.
+# Needs env.actions=discrete (or experiment=nfq_cartpole). See rlcore/algos/nfq.py.
+defaults:
+  - /schema/algo/nfq@_here_
+  - _self_
+
+gamma: 0.98
+hidden: [20, 20]
+activation: tanh
+epsilon: 0.1          # epsilon-greedy exploration
+q_iterations: 10      # fitted-Q iterations (targets + fit) per update
+max_epochs: 100       # at most this many Rprop epochs per fit
+tolerance: 1.0e-4     # a fit stops when the loss has not improved by this fraction ...
+patience: 10          # ... for this many epochs

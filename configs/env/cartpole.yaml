@@ -1,0 +1,9 @@
+# The pole-balancing car, rlcore/CartPole-v0 (envs/cartpole.py, envs/assets/cartpole.xml).
+defaults:
+  - /schema/env/cartpole@_here_
+  - _self_
+
+task: balance          # balance | swingup
+actions: continuous    # continuous (force in [-1, 1] x 10 N) | discrete (one of discrete_forces)
+discrete_forces: [-10.0, 0.0, 10.0]
+max_episode_steps: 1000

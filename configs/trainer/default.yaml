@@ -1,0 +1,12 @@
+defaults:
+  - /schema/trainer/default@_here_
+  - _self_
+
+max_episodes: 300          # training budget, in episodes
+episodes_per_iteration: 5  # episodes collected between two updates
+eval_every: 1              # evaluate the greedy policy every this many iterations
+eval_episodes: 5           # greedy episodes per evaluation, from fixed start states
+stop_when_solved: true     # end the run at its first evaluation with success rate 1.0
+checkpoint_every: 1        # iterations between checkpoints
+progress: true             # progress bar on the console
+torch_threads: 1           # small networks run fastest on one thread

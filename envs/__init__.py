@@ -1,0 +1,16 @@
+"""MuJoCo environments of rlcore, registered with gymnasium on import.
+
+``import envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` available.
+"""
+
+import os
+
+import gymnasium as gym
+
+# Offscreen rendering needs an OpenGL backend; without a display, use EGL unless told otherwise.
+if "DISPLAY" not in os.environ:
+    os.environ.setdefault("MUJOCO_GL", "egl")
+
+gym.register(id="rlcore/CartPole-v0", entry_point="envs.cartpole:CartPoleEnv", max_episode_steps=1000)
+
+ENV_IDS = ("rlcore/CartPole-v0",)

@@ -1,0 +1,157 @@
+"""The pole-balancing car (cart-pole) as a MuJoCo gymnasium environment.
+
+A 1.0 kg cart on a 4.8 m rail carries a 0.1 kg, 1.0 m pole on a free hinge and is pushed by a
+motor force of at most 10 N (``assets/cartpole.xml``). The agent acts at 50 Hz.
+
+Observation: ``[x, theta, x_dot, theta_dot]`` -- cart position (m), pole angle (rad, 0 = upright,
+wrapped to [-pi, pi)), and their velocities.
+
+Tasks (``task=``):
+  * ``balance`` -- starts near upright (every state variable uniform in +-0.05); the episode
+    terminates when the pole leaves +-12 degrees or the cart leaves the +-2.4 m rail. Success: the
+    episode lasts its full 1000 steps (20 s).
+  * ``swingup`` -- starts hanging down; never terminates. Success: the pole is upright
+    (within +-12 degrees) for the last 100 steps (2 s) of the episode.
+
+Episodes are cut at 1000 steps by gymnasium's ``TimeLimit`` (``gym.make(..., max_episode_steps=N)``
+changes it). ``info["is_success"]`` says at every step whether the episode would count as a
+success if it ended there, so the last step's info carries the episode's outcome.
+
+Reward (both tasks), in [0, 1], the smooth upright reward of the dm_control cart-pole::
+
+    r = (1 + cos theta) / 2  *  (1 - (x / 2.4)^2 / 2)  *  (1 - u^2 / 5)  [ * (1 + exp(-theta_dot^2 / 25)) / 2 ]
+
+with ``u`` the normalised action in [-1, 1]; the bracketed velocity term only for ``swingup``.
+
+Actions (``actions=``): ``continuous`` -- a Box(-1, 1) scaled by the motor's 10 N gear;
+``discrete`` -- Discrete(n) choosing one of ``discrete_forces`` (newtons).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+
+MODEL_PATH = Path(__file__).parent / "assets" / "cartpole.xml"
+
+TASKS = ("balance", "swingup")
+ACTIONS = ("continuous", "discrete")
+ANGLE_LIMIT = 12 * math.pi / 180
+RAIL_LIMIT = 2.4
+UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS = 100
+
+
+class CartPoleEnv(gym.Env):
+    """Pole-balancing car; see the module docstring for observation, reward and tasks."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+
+    def __init__(
+        self,
+        task: str = "balance",
+        actions: str = "continuous",
+        discrete_forces: tuple[float, ...] = (-10.0, 0.0, 10.0),
+        frame_skip: int = 10,
+        render_mode: str | None = None,
+        width: int = 640,
+        height: int = 480,
+    ):
+        if task not in TASKS:
+            raise ValueError(f"task={task!r} is not one of {list(TASKS)}")
+        if actions not in ACTIONS:
+            raise ValueError(f"actions={actions!r} is not one of {list(ACTIONS)}")
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode={render_mode!r} is not one of {self.metadata['render_modes']}")
+        if frame_skip < 1:
+            raise ValueError(f"frame_skip={frame_skip} must be >= 1")
+        self.task = task
+        self.actions = actions
+        self.frame_skip = int(frame_skip)
+        self.render_mode = render_mode
+        self._width, self._height = width, height
+
+        self.model = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
+        self.data = mujoco.MjData(self.model)
+        self.dt = self.model.opt.timestep * self.frame_skip
+        self.max_force = float(self.model.actuator_gear[0, 0])
+
+        if actions == "continuous":
+            self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
+            self._controls = None
+        else:
+            forces = np.asarray(discrete_forces, dtype=np.float64)
+            if forces.ndim != 1 or len(forces) < 2 or np.any(np.abs(forces) > self.max_force):
+                raise ValueError(
+                    f"discrete_forces={list(discrete_forces)} must list at least two forces "
+                    f"within +-{self.max_force:g} N"
+                )
+            self.action_space = gym.spaces.Discrete(len(forces))
+            self._controls = forces / self.max_force
+        high = np.array([np.inf, np.pi, np.inf, np.inf], dtype=np.float32)
+        self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
+
+        self._upright_steps = 0
+        self._renderer = None
+
+    # -- gymnasium API -----------------------------------------------------------------------
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        mujoco.mj_resetData(self.model, self.data)
+        if self.task == "balance":
+            x, theta, x_dot, theta_dot = self.np_random.uniform(-0.05, 0.05, size=4)
+        else:
+            x, theta, x_dot, theta_dot = 0.01 * self.np_random.standard_normal(4)
+            theta += math.pi
+        self.data.qpos[:] = (x, theta)
+        self.data.qvel[:] = (x_dot, theta_dot)
+        mujoco.mj_forward(self.model, self.data)
+        self._upright_steps = 0
+        return self._observation(), {"is_success": False}
+
+    def step(self, action):
+        if self._controls is None:
+            control = min(1.0, max(-1.0, float(action[0])))
+        else:
+            control = self._controls[int(action)]
+        self.data.ctrl[0] = control
+        mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
+
+        qpos, qvel = self.data.qpos, self.data.qvel
+        x, x_dot, theta_dot = qpos[0], qvel[0], qvel[1]
+        theta = (qpos[1] + math.pi) % (2 * math.pi) - math.pi
+        upright = abs(theta) <= ANGLE_LIMIT
+        self._upright_steps = self._upright_steps + 1 if upright else 0
+
+        reward = (1 + math.cos(theta)) / 2 * (1 - min(1.0, (x / RAIL_LIMIT) ** 2) / 2) * (1 - control**2 / 5)
+        if self.task == "balance":
+            terminated = not upright or abs(x) > RAIL_LIMIT
+            success = not terminated
+        else:
+            reward *= (1 + math.exp(-(theta_dot**2) / 25)) / 2
+            terminated = False
+            success = self._upright_steps >= UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS
+        obs = np.array((x, theta, x_dot, theta_dot), dtype=np.float32)
+        return obs, reward, terminated, False, {"is_success": success}
+
+    def render(self):
+        if self.render_mode != "rgb_array":
+            return None
+        if self._renderer is None:
+            self._renderer = mujoco.Renderer(self.model, self._height, self._width)
+        self._renderer.update_scene(self.data, camera="side")
+        return self._renderer.render()
+
+    def close(self):
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    # -- helpers -------------------------------------------------------------------------------
+    def _observation(self) -> np.ndarray:
+        x, theta = self.data.qpos
+        theta = (theta + math.pi) % (2 * math.pi) - math.pi
+        return np.array((x, theta, *self.data.qvel), dtype=np.float32)

@@ -1,0 +1,44 @@
+"""The protocol every step-based or batch learner follows, and what they share.
+
+The trainer drives a learner like this (one *iteration*)::
+
+    for each of trainer.episodes_per_iteration episodes:
+        a = algo.act(s, explore=True); step the env; algo.observe(s, a, r, s', terminated)
+    losses = algo.update()            # logged as train/<name>
+    ... algo.act(s, explore=False)    # greedy evaluation
+
+``state_dict()`` holds everything needed to resume: networks, collected data, RNG state.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Protocol
+
+import numpy as np
+import torch
+
+from rlcore.errors import TrainingDiverged
+
+
+class Algorithm(Protocol):
+    def act(self, obs: np.ndarray, explore: bool) -> Any: ...
+
+    def observe(self, obs: np.ndarray, action: Any, reward: float, next_obs: np.ndarray, terminated: bool) -> None: ...
+
+    def update(self) -> dict[str, float]: ...
+
+    def state_dict(self) -> dict[str, Any]: ...
+
+    def load_state_dict(self, state: dict[str, Any]) -> None: ...
+
+
+def check_finite(losses: dict[str, float], *networks: torch.nn.Module) -> None:
+    """Raise :class:`TrainingDiverged` if a loss or a weight is NaN or infinite."""
+    for name, value in losses.items():
+        if not math.isfinite(value):
+            raise TrainingDiverged(f"train/{name} became {value}")
+    for network in networks:
+        for name, parameter in network.named_parameters():
+            if not torch.isfinite(parameter).all():
+                raise TrainingDiverged(f"weight {name} became non-finite")

@@ -1,0 +1,102 @@
+"""Neural Fitted Q Iteration (Riedmiller 2005), for continuous states and discrete actions.
+
+Seed 000, p.7-9. Each update, on *all* transitions collected so far, ``q_iterations`` times:
+
+1. targets  y_i = r_i + gamma * max_a Q(s'_i, a)      (y_i = r_i when s'_i is terminal)
+2. fit Q(s_i, a_i) ~ y_i by supervised learning: full-batch Rprop until the loss stops falling;
+
+then collect more episodes with the epsilon-greedy policy and start over. Several fitted-Q
+iterations per batch of episodes carry values back that many steps before new data is collected.
+
+The Q-network has one output per action. Values are learned in units of (1 - gamma), so that
+with rewards in [0, 1] they lie in [0, 1] whatever the discount.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import gymnasium as gym
+import numpy as np
+import torch
+from torch import nn
+
+from rlcore.algos.base import check_finite
+from rlcore.buffer import TransitionBuffer
+from rlcore.errors import ConfigError, check_discount, check_hidden_layers, require
+from rlcore.fitting import minimise_rprop
+from rlcore.networks import ACTIVATIONS, Standardizer, mlp
+
+
+@dataclass
+class NFQConfig:
+    name: str = "nfq"
+    gamma: float = 0.98
+    hidden: list[int] = field(default_factory=lambda: [20, 20])
+    activation: str = "tanh"
+    epsilon: float = 0.1
+    q_iterations: int = 10
+    max_epochs: int = 100
+    tolerance: float = 1e-4
+    patience: int = 10
+
+    def __post_init__(self):
+        check_discount(self.gamma)
+        check_hidden_layers("hidden", self.hidden)
+        require(self.activation in ACTIVATIONS, "activation", self.activation, f"one of {sorted(ACTIVATIONS)}")
+        require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
+        require(self.q_iterations >= 1, "q_iterations", self.q_iterations, "q_iterations >= 1")
+        require(self.max_epochs >= 1, "max_epochs", self.max_epochs, "max_epochs >= 1")
+        require(self.tolerance >= 0, "tolerance", self.tolerance, "tolerance >= 0")
+        require(self.patience >= 1, "patience", self.patience, "patience >= 1")
+
+
+class NFQ:
+    """NFQ with an epsilon-greedy behaviour policy."""
+
+    def __init__(self, config: NFQConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
+        if not isinstance(action_space, gym.spaces.Discrete):
+            raise ConfigError("env.actions", "continuous", "algo=nfq needs discrete actions: use env.actions=discrete")
+        self.config = config
+        self.n_actions = int(action_space.n)
+        obs_dim = observation_space.shape[0]
+        self.rng = np.random.default_rng(seed)
+        self.q = nn.Sequential(Standardizer(obs_dim), mlp(obs_dim, config.hidden, self.n_actions, config.activation))
+        self.buffer = TransitionBuffer(obs_dim, (), np.int64)
+
+    def act(self, obs: np.ndarray, explore: bool) -> int:
+        if explore and self.rng.random() < self.config.epsilon:
+            return int(self.rng.integers(self.n_actions))
+        with torch.no_grad():
+            return int(self.q(torch.from_numpy(obs)).argmax())
+
+    def observe(self, obs, action, reward, next_obs, terminated) -> None:
+        self.buffer.add(obs, action, reward, next_obs, terminated)
+
+    def update(self) -> dict[str, float]:
+        config, gamma = self.config, self.config.gamma
+        batch = self.buffer.tensors()
+        obs, actions = batch["obs"], batch["actions"].unsqueeze(1)
+        self.q[0].fit(obs)
+        for _ in range(config.q_iterations):
+            with torch.no_grad():
+                next_value = self.q(batch["next_obs"]).max(dim=1).values
+                targets = (1 - gamma) * batch["rewards"] + gamma * (1 - batch["terminated"]) * next_value
+
+            def td_loss(targets=targets) -> torch.Tensor:
+                return nn.functional.mse_loss(self.q(obs).gather(1, actions).squeeze(1), targets)
+
+            loss, epochs = minimise_rprop(
+                td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
+            )
+        losses = {"q_loss": loss, "fit_epochs": float(epochs)}
+        check_finite(losses, self.q)
+        return losses
+
+    def state_dict(self) -> dict:
+        return {"q": self.q.state_dict(), "buffer": self.buffer.state_dict(), "rng": self.rng.bit_generator.state}
+
+    def load_state_dict(self, state: dict) -> None:
+        self.q.load_state_dict(state["q"])
+        self.buffer.load_state_dict(state["buffer"])
+        self.rng.bit_generator.state = state["rng"]

@@ -1,0 +1,158 @@
+"""NFQCA: Neural Fitted Q Iteration with Continuous Actions (Hafner & Riedmiller 2011).
+
+Seed 000, p.10-11. An actor network pi(s) predicts the action, a critic network Q(s, a) its
+value. Each update, on *all* transitions collected so far, ``q_iterations`` times:
+
+1. critic targets  y_i = r_i + gamma * Q(s'_i, pi(s'_i))      (y_i = r_i when s'_i is terminal)
+2. fit Q(s_i, a_i) ~ y_i, full-batch Rprop until the loss stops falling (NFQ-style)
+3. fit the actor by back-propagating the critic's gradient through it:
+   maximise mean_i Q(s_i, pi(s_i)), i.e. theta_pi += alpha * dQ/da * dpi/dtheta_pi;
+
+then collect more episodes with pi(s) + Gaussian exploration noise and start over.
+
+Values are learned in units of (1 - gamma), so that with rewards in [0, 1] they lie in [0, 1].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import gymnasium as gym
+import numpy as np
+import torch
+from torch import nn
+
+from rlcore.algos.base import check_finite
+from rlcore.buffer import TransitionBuffer
+from rlcore.errors import ConfigError, check_discount, check_hidden_layers, require
+from rlcore.fitting import minimise_rprop
+from rlcore.networks import ACTIVATIONS, Standardizer, mlp
+
+
+@dataclass
+class NFQCAConfig:
+    name: str = "nfqca"
+    gamma: float = 0.98
+    actor_hidden: list[int] = field(default_factory=list)
+    critic_hidden: list[int] = field(default_factory=lambda: [20, 20])
+    activation: str = "tanh"
+    exploration_noise: float = 0.2
+    q_iterations: int = 10
+    critic_epochs: int = 100
+    actor_epochs: int = 20
+    tolerance: float = 1e-4
+    patience: int = 10
+
+    def __post_init__(self):
+        check_discount(self.gamma)
+        check_hidden_layers("actor_hidden", self.actor_hidden)
+        check_hidden_layers("critic_hidden", self.critic_hidden)
+        require(self.activation in ACTIVATIONS, "activation", self.activation, f"one of {sorted(ACTIVATIONS)}")
+        require(self.exploration_noise >= 0, "exploration_noise", self.exploration_noise, "exploration_noise >= 0")
+        require(self.q_iterations >= 1, "q_iterations", self.q_iterations, "q_iterations >= 1")
+        require(self.critic_epochs >= 1, "critic_epochs", self.critic_epochs, "critic_epochs >= 1")
+        require(self.actor_epochs >= 1, "actor_epochs", self.actor_epochs, "actor_epochs >= 1")
+        require(self.tolerance >= 0, "tolerance", self.tolerance, "tolerance >= 0")
+        require(self.patience >= 1, "patience", self.patience, "patience >= 1")
+
+
+class Actor(nn.Module):
+    """pi(s) in [-1, 1]^n (tanh), scaled to the action space's bounds by the caller."""
+
+    def __init__(self, standardizer: Standardizer, obs_dim: int, action_dim: int, hidden: list[int], activation: str):
+        super().__init__()
+        self.standardizer = standardizer
+        self.net = mlp(obs_dim, hidden, action_dim, activation)
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return torch.tanh(self.net(self.standardizer(obs)))
+
+
+class Critic(nn.Module):
+    """Q(s, a) with the state standardised and the action in [-1, 1]."""
+
+    def __init__(self, standardizer: Standardizer, obs_dim: int, action_dim: int, hidden: list[int], activation: str):
+        super().__init__()
+        self.standardizer = standardizer
+        self.net = mlp(obs_dim + action_dim, hidden, 1, activation)
+
+    def forward(self, obs: torch.Tensor, action: torch.Tensor) -> torch.Tensor:
+        return self.net(torch.cat([self.standardizer(obs), action], dim=-1)).squeeze(-1)
+
+
+class NFQCA:
+    """NFQCA with Gaussian exploration noise on the actor's action."""
+
+    def __init__(self, config: NFQCAConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
+        if not isinstance(action_space, gym.spaces.Box):
+            raise ConfigError(
+                "env.actions", "discrete", "algo=nfqca needs continuous actions: use env.actions=continuous"
+            )
+        self.config = config
+        obs_dim, action_dim = observation_space.shape[0], action_space.shape[0]
+        self.low, self.high = action_space.low, action_space.high
+        self.rng = np.random.default_rng(seed)
+        standardizer = Standardizer(obs_dim)
+        self.actor = Actor(standardizer, obs_dim, action_dim, config.actor_hidden, config.activation)
+        self.critic = Critic(standardizer, obs_dim, action_dim, config.critic_hidden, config.activation)
+        self.buffer = TransitionBuffer(obs_dim, (action_dim,))
+
+    def act(self, obs: np.ndarray, explore: bool) -> np.ndarray:
+        with torch.no_grad():
+            unit_action = self.actor(torch.from_numpy(obs)).numpy()
+        if explore:
+            noise = self.config.exploration_noise * self.rng.standard_normal(unit_action.shape)
+            unit_action = np.clip(unit_action + noise, -1.0, 1.0)
+        return (self.low + (unit_action + 1) * (self.high - self.low) / 2).astype(np.float32)
+
+    def observe(self, obs, action, reward, next_obs, terminated) -> None:
+        unit_action = 2 * (np.asarray(action) - self.low) / (self.high - self.low) - 1
+        self.buffer.add(obs, unit_action, reward, next_obs, terminated)
+
+    def update(self) -> dict[str, float]:
+        config, gamma = self.config, self.config.gamma
+        batch = self.buffer.tensors()
+        obs, actions, next_obs = batch["obs"], batch["actions"], batch["next_obs"]
+        self.critic.standardizer.fit(obs)
+
+        def actor_loss() -> torch.Tensor:
+            return -self.critic(obs, self.actor(obs)).mean()
+
+        for _ in range(config.q_iterations):
+            with torch.no_grad():
+                next_value = self.critic(next_obs, self.actor(next_obs))
+                targets = (1 - gamma) * batch["rewards"] + gamma * (1 - batch["terminated"]) * next_value
+
+            def critic_loss(targets=targets) -> torch.Tensor:
+                return nn.functional.mse_loss(self.critic(obs, actions), targets)
+
+            q_loss, critic_epochs = minimise_rprop(
+                critic_loss, self.critic.net.parameters(), config.critic_epochs, config.tolerance, config.patience
+            )
+            self.critic.net.requires_grad_(False)
+            negative_q, actor_epochs = minimise_rprop(
+                actor_loss, self.actor.net.parameters(), config.actor_epochs, config.tolerance, config.patience
+            )
+            self.critic.net.requires_grad_(True)
+        losses = {
+            "critic_loss": q_loss,
+            "actor_loss": negative_q,
+            "critic_epochs": float(critic_epochs),
+            "actor_epochs": float(actor_epochs),
+        }
+        check_finite(losses, self.actor, self.critic)
+        return losses
+
+    def state_dict(self) -> dict:
+        return {
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "buffer": self.buffer.state_dict(),
+            "rng": self.rng.bit_generator.state,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.buffer.load_state_dict(state["buffer"])
+        self.rng.bit_generator.state = state["rng"]

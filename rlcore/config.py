@@ -1,0 +1,115 @@
+"""Config schemas (dataclasses registered in Hydra's ConfigStore) and their validation.
+
+Every YAML file of a config group starts from its schema (``defaults: [/schema/<group>/<name>@_here_]``),
+so Hydra rejects unknown keys and wrong types while composing; ``validate`` then builds the typed
+objects, whose ``__post_init__`` checks ranges, and checks the algorithm against the environment.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+from typing import Any
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING, DictConfig, OmegaConf
+
+from envs.cartpole import ACTIONS, TASKS
+from rlcore.algos import ALGORITHMS
+from rlcore.errors import ConfigError, UnknownKeyError, require
+from rlcore.trainer import TrainerConfig
+
+OPTIMIZED_METRICS = ("episodes_to_solve", "final_eval_return")
+
+
+@dataclass
+class CartPoleConfig:
+    """``rlcore/CartPole-v0``; the keys other than ``name`` and ``id`` go to ``gymnasium.make``."""
+
+    name: str = "cartpole"
+    id: str = "rlcore/CartPole-v0"
+    task: str = "balance"
+    actions: str = "continuous"
+    discrete_forces: list[float] = field(default_factory=lambda: [-10.0, 0.0, 10.0])
+    max_episode_steps: int = 1000
+
+    def __post_init__(self):
+        require(self.task in TASKS, "task", self.task, f"one of {list(TASKS)}")
+        require(self.actions in ACTIONS, "actions", self.actions, f"one of {list(ACTIONS)}")
+        require(len(self.discrete_forces) >= 2, "discrete_forces", list(self.discrete_forces), "at least two forces")
+        require(
+            all(abs(f) <= 10 for f in self.discrete_forces),
+            "discrete_forces",
+            list(self.discrete_forces),
+            "forces within the motor's +-10 N",
+        )
+        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+
+    def make_kwargs(self) -> dict[str, Any]:
+        return {
+            "task": self.task,
+            "actions": self.actions,
+            "discrete_forces": tuple(self.discrete_forces),
+            "max_episode_steps": self.max_episode_steps,
+        }
+
+
+ENVIRONMENTS = {"cartpole": CartPoleConfig}
+
+
+@dataclass
+class TrainConfig:
+    algo: Any = MISSING
+    env: Any = MISSING
+    trainer: TrainerConfig = field(default_factory=TrainerConfig)
+    seed: int = 0
+    optimized_metric: str = "episodes_to_solve"
+
+
+def register_schemas() -> None:
+    """Store every schema under ``schema/<group>/<name>`` for the YAML files to extend."""
+    store = ConfigStore.instance()
+    store.store(name="train", node=TrainConfig, group="schema")
+    store.store(name="default", node=TrainerConfig, group="schema/trainer")
+    for name, (_, config_class) in ALGORITHMS.items():
+        store.store(name=name, node=config_class, group="schema/algo")
+    for name, config_class in ENVIRONMENTS.items():
+        store.store(name=name, node=config_class, group="schema/env")
+
+
+@dataclass
+class Experiment:
+    """A validated configuration: typed objects for every group."""
+
+    algo: Any
+    env: CartPoleConfig
+    trainer: TrainerConfig
+    seed: int
+    optimized_metric: str
+
+
+def validate(cfg: DictConfig) -> Experiment:
+    """Typed, range-checked objects from a composed config; raises :class:`ConfigError`."""
+    _reject_unknown_keys("", cfg, TrainConfig, ignore={"hydra"})
+    groups = {}
+    for group in ("algo", "env", "trainer"):
+        try:
+            groups[group] = OmegaConf.to_object(cfg[group])
+        except ConfigError as error:
+            raise error.under(group) from None
+        _reject_unknown_keys(f"{group}.", cfg[group], type(groups[group]))
+    require(cfg.seed >= 0, "seed", cfg.seed, "seed >= 0")
+    require(
+        cfg.optimized_metric in OPTIMIZED_METRICS,
+        "optimized_metric",
+        cfg.optimized_metric,
+        f"one of {OPTIMIZED_METRICS}",
+    )
+    return Experiment(seed=int(cfg.seed), optimized_metric=cfg.optimized_metric, **groups)
+
+
+def _reject_unknown_keys(prefix: str, node: DictConfig, schema: type, ignore: frozenset = frozenset()) -> None:
+    """Keys added with ``+key=value`` get past Hydra's struct check; refuse them here."""
+    allowed = [f.name for f in fields(schema)]
+    for key in node:
+        if key not in allowed and key not in ignore:
+            raise UnknownKeyError(f"{prefix}{key}", node[key], ", ".join(a for a in allowed if a != "name"))

@@ -1,0 +1,44 @@
+"""Errors that the command line reports as one line and exit code, without a traceback."""
+
+from __future__ import annotations
+
+
+class ConfigError(ValueError):
+    """A configuration value that is not allowed: names the key, the value and what is allowed."""
+
+    def __init__(self, key: str, value, allowed: str):
+        self.key, self.value, self.allowed = key, value, allowed
+        super().__init__(key, value, allowed)
+
+    def __str__(self) -> str:
+        return f"{self.key}={self.value!r} is not allowed; {self.allowed}"
+
+    def under(self, prefix: str) -> ConfigError:
+        """The same error with the key written under a config group, e.g. ``algo.gamma``."""
+        return type(self)(f"{prefix}.{self.key}", self.value, self.allowed)
+
+
+class UnknownKeyError(ConfigError):
+    """A key that the config schema does not have; ``allowed`` lists the keys it has."""
+
+    def __str__(self) -> str:
+        return f"unknown key '{self.key}'; allowed keys: {self.allowed}"
+
+
+class TrainingDiverged(RuntimeError):
+    """A loss or a network weight became NaN or infinite during an update."""
+
+
+def require(condition: bool, key: str, value, allowed: str) -> None:
+    """Raise :class:`ConfigError` unless ``condition`` holds."""
+    if not condition:
+        raise ConfigError(key, value, allowed)
+
+
+def check_hidden_layers(key: str, hidden) -> None:
+    """Hidden layer widths: a list of positive integers (empty: no hidden layer)."""
+    require(all(int(w) > 0 for w in hidden), key, list(hidden), "a list of widths > 0")
+
+
+def check_discount(gamma: float) -> None:
+    require(0 < gamma <= 1, "gamma", gamma, "0 < gamma <= 1")

@@ -1,0 +1,38 @@
+"""Small torch networks shared by the algorithms."""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+ACTIVATIONS = {"tanh": nn.Tanh, "relu": nn.ReLU, "sigmoid": nn.Sigmoid}
+
+
+def mlp(in_dim: int, hidden: list[int], out_dim: int, activation: str = "tanh") -> nn.Sequential:
+    """A multi-layer perceptron ``in_dim -> hidden... -> out_dim`` with a linear output layer."""
+    layers: list[nn.Module] = []
+    for width in hidden:
+        layers += [nn.Linear(in_dim, width), ACTIVATIONS[activation]()]
+        in_dim = width
+    layers.append(nn.Linear(in_dim, out_dim))
+    return nn.Sequential(*layers)
+
+
+class Standardizer(nn.Module):
+    """Scales inputs to zero mean and unit variance with statistics set by :meth:`fit`.
+
+    Kept inside the network (as buffers) so that checkpoints and greedy evaluation see the same
+    input scaling the network was trained with.
+    """
+
+    def __init__(self, dim: int):
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(dim))
+        self.register_buffer("std", torch.ones(dim))
+
+    def fit(self, inputs: torch.Tensor) -> None:
+        self.mean.copy_(inputs.mean(dim=0))
+        self.std.copy_(inputs.std(dim=0).clamp_min(1e-3) if len(inputs) > 1 else torch.ones_like(self.std))
+
+    def forward(self, inputs: torch.Tensor) -> torch.Tensor:
+        return (inputs - self.mean) / self.std

@@ -1,0 +1,111 @@
+"""Wire one experiment together and run it: env + algorithm + logger + trainer -> summary.json.
+
+``run(cfg, run_dir)`` is what ``train.py`` calls for every Hydra job. It resumes from
+``checkpoint.pt`` when the run directory has one, does nothing when the run has already finished
+(``summary.json`` exists), and returns the metric that sweeps optimise.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import random
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+import envs  # noqa: F401  (registers the rlcore/* environments)
+from rlcore.algos import ALGORITHMS
+from rlcore.config import Experiment, validate
+from rlcore.logger import RunLogger
+from rlcore.trainer import Trainer
+
+SUMMARY_FILE = "summary.json"
+HPARAM_METRICS = ["eval/mean_reward", "eval/success_rate", "rollout/ep_rew_mean"]
+
+
+def seed_everything(seed: int) -> None:
+    """One seed for python, numpy and torch (environments are seeded by the trainer)."""
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def build(experiment: Experiment) -> tuple[gym.Env, gym.Env, object]:
+    """The training env, the evaluation env and the algorithm; raises ConfigError on a mismatch."""
+    env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
+    eval_env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
+    algo_class, _ = ALGORITHMS[experiment.algo.name]
+    algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed)
+    return env, eval_env, algo
+
+
+def objective(summary: dict, experiment: Experiment) -> float:
+    """The number a sweep optimises; an unsolved run counts as ``max_episodes + 1`` episodes."""
+    if experiment.optimized_metric == "episodes_to_solve":
+        solved_at = summary["episodes_to_solve"]
+        return float(solved_at if solved_at is not None else experiment.trainer.max_episodes + 1)
+    return float(summary["final_eval_return"])
+
+
+def flat_hparams(cfg: DictConfig) -> dict:
+    """``algo/gamma``-style hyperparameters with values TensorBoard accepts."""
+    hparams = {"seed": int(cfg.seed)}
+    for group in ("algo", "env", "trainer"):
+        for key, value in OmegaConf.to_container(cfg[group]).items():
+            hparams[f"{group}/{key}"] = value if isinstance(value, (int, float, str, bool)) else str(value)
+    return hparams
+
+
+def write_json_atomically(path: Path, data: dict) -> None:
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(data, indent=2) + "\n")
+    os.replace(tmp, path)
+
+
+def run(cfg: DictConfig, run_dir: Path) -> float:
+    experiment = validate(cfg)
+    run_dir = Path(run_dir)
+    summary_path = run_dir / SUMMARY_FILE
+    if summary_path.exists():
+        summary = json.loads(summary_path.read_text())
+        print(f"{run_dir} has finished already (summary.json); nothing to do")
+        return objective(summary, experiment)
+
+    torch.set_num_threads(experiment.trainer.torch_threads)
+    seed_everything(experiment.seed)
+    env, eval_env, algo = build(experiment)
+    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed)
+    resume_step = None
+    if trainer.checkpoint_path.exists():
+        trainer.load_checkpoint()
+        resume_step = trainer.progress.steps
+        print(f"resuming from {trainer.checkpoint_path} at episode {trainer.progress.episodes}")
+    logger = RunLogger(run_dir, resume_step)
+    if resume_step is None:
+        logger.log_hparams(flat_hparams(cfg), HPARAM_METRICS)
+    try:
+        progress = trainer.fit(logger)
+    finally:
+        logger.close()
+        env.close()
+        eval_env.close()
+
+    summary = {
+        "algo": experiment.algo.name,
+        "env": experiment.env.name,
+        "task": experiment.env.task,
+        "actions": experiment.env.actions,
+        "seed": experiment.seed,
+        "episodes_to_solve": progress.episodes_to_solve,
+        "total_episodes": progress.episodes,
+        "total_steps": progress.steps,
+        "iterations": progress.iterations,
+        "final_eval_return": progress.last_eval_return,
+        "wall_time_s": round(progress.wall_time_s, 3),
+    }
+    write_json_atomically(summary_path, summary)
+    return objective(summary, experiment)

@@ -1,0 +1,199 @@
+"""The training loop: collect episodes, update, evaluate the greedy policy, log, checkpoint.
+
+One *iteration* collects ``episodes_per_iteration`` episodes with the algorithm's behaviour policy
+and then calls ``algo.update()`` once. Every ``eval_every`` iterations the greedy policy is run on
+``eval_episodes`` fixed start states; the first evaluation in which all of them succeed sets
+``episodes_to_solve`` (training episodes consumed so far), the number the seeds measure learning by.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import time
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from rlcore.algos.base import Algorithm
+from rlcore.errors import require
+from rlcore.logger import RunLogger
+
+CHECKPOINT_FILE = "checkpoint.pt"
+ROLLOUT_WINDOW = 100  # episodes averaged in rollout/ep_rew_mean, as in Stable-Baselines3
+EVAL_SEED_OFFSET = 1_000_000  # evaluation start states are seeded apart from training's
+
+
+@dataclass
+class TrainerConfig:
+    max_episodes: int = 300
+    episodes_per_iteration: int = 5
+    eval_every: int = 1
+    eval_episodes: int = 5
+    stop_when_solved: bool = True
+    checkpoint_every: int = 1
+    progress: bool = True
+    torch_threads: int = 1
+
+    def __post_init__(self):
+        for key in ("max_episodes", "episodes_per_iteration", "eval_every", "eval_episodes", "checkpoint_every"):
+            require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
+        require(self.torch_threads >= 1, "torch_threads", self.torch_threads, "torch_threads >= 1")
+
+
+@dataclass
+class Progress:
+    """Counters that a checkpoint carries, so a resumed run continues where it stopped."""
+
+    iterations: int = 0
+    episodes: int = 0
+    steps: int = 0
+    episodes_to_solve: int | None = None
+    last_eval_return: float | None = None
+    last_eval_iteration: int | None = None
+    wall_time_s: float = 0.0
+
+
+class Trainer:
+    def __init__(
+        self,
+        env: gym.Env,
+        eval_env: gym.Env,
+        algo: Algorithm,
+        config: TrainerConfig,
+        run_dir: Path,
+        seed: int,
+    ):
+        self.env, self.eval_env, self.algo, self.config = env, eval_env, algo, config
+        self.run_dir = Path(run_dir)
+        self.seed = seed
+        self.progress = Progress()
+        self.recent_returns: deque[float] = deque(maxlen=ROLLOUT_WINDOW)
+        self.recent_lengths: deque[int] = deque(maxlen=ROLLOUT_WINDOW)
+        self.env.reset(seed=seed)
+        self.env.action_space.seed(seed)
+
+    @property
+    def checkpoint_path(self) -> Path:
+        return self.run_dir / CHECKPOINT_FILE
+
+    def fit(self, logger: RunLogger) -> Progress:
+        """Train until the episode budget is spent (or, with ``stop_when_solved``, solved)."""
+        config, progress = self.config, self.progress
+        session_start, session_steps = time.perf_counter(), 0
+        wall_time_before = progress.wall_time_s
+        bar = tqdm(total=config.max_episodes, initial=progress.episodes, unit="ep", disable=not config.progress)
+        while not self._done():
+            iteration_steps = 0
+            for _ in range(config.episodes_per_iteration):
+                episode_return, length, _ = self._run_episode(self.env, explore=True)
+                self.recent_returns.append(episode_return)
+                self.recent_lengths.append(length)
+                iteration_steps += length
+                progress.episodes += 1
+            progress.steps += iteration_steps
+            session_steps += iteration_steps
+            losses = self.algo.update()
+            progress.iterations += 1
+            elapsed = time.perf_counter() - session_start
+            progress.wall_time_s = wall_time_before + elapsed
+            metrics = {
+                "rollout/ep_rew_mean": float(np.mean(self.recent_returns)),
+                "rollout/ep_len_mean": float(np.mean(self.recent_lengths)),
+                **{f"train/{name}": value for name, value in losses.items()},
+                "time/fps": session_steps / max(elapsed, 1e-9),
+                "time/episodes": progress.episodes,
+                "time/iterations": progress.iterations,
+            }
+            if progress.iterations % config.eval_every == 0 or self._done():
+                metrics.update(self._evaluate())
+            logger.log(progress.steps, progress.episodes, metrics)
+            bar.update(config.episodes_per_iteration)
+            bar.set_postfix(
+                ret=f"{metrics['rollout/ep_rew_mean']:.1f}",
+                eval=f"{progress.last_eval_return:.1f}" if progress.last_eval_return is not None else "-",
+                solved_at=progress.episodes_to_solve,
+            )
+            if progress.iterations % config.checkpoint_every == 0 or self._done():
+                logger.flush()
+                self.save_checkpoint()
+        bar.close()
+        return progress
+
+    def _done(self) -> bool:
+        solved = self.progress.episodes_to_solve is not None
+        return self.progress.episodes >= self.config.max_episodes or (self.config.stop_when_solved and solved)
+
+    def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> tuple[float, int, bool]:
+        obs, _ = env.reset(seed=seed)
+        episode_return, length = 0.0, 0
+        while True:
+            action = self.algo.act(obs, explore)
+            next_obs, reward, terminated, truncated, info = env.step(action)
+            if explore:
+                self.algo.observe(obs, action, reward, next_obs, terminated)
+            episode_return += reward
+            length += 1
+            if terminated or truncated:
+                return episode_return, length, bool(info.get("is_success", False))
+            obs = next_obs
+
+    def _evaluate(self) -> dict[str, float]:
+        """Greedy episodes from fixed start states (the same ones at every evaluation)."""
+        results = [
+            self._run_episode(self.eval_env, explore=False, seed=self.seed + EVAL_SEED_OFFSET + k)
+            for k in range(self.config.eval_episodes)
+        ]
+        returns, lengths, successes = zip(*results, strict=True)
+        success_rate = float(np.mean(successes))
+        progress = self.progress
+        progress.last_eval_return = float(np.mean(returns))
+        progress.last_eval_iteration = progress.iterations
+        if success_rate == 1.0 and progress.episodes_to_solve is None:
+            progress.episodes_to_solve = progress.episodes
+        return {
+            "eval/mean_reward": progress.last_eval_return,
+            "eval/mean_ep_length": float(np.mean(lengths)),
+            "eval/success_rate": success_rate,
+        }
+
+    # -- checkpoints ---------------------------------------------------------------------------
+    def save_checkpoint(self) -> None:
+        """Write the whole training state atomically: a kill leaves the old or the new file."""
+        state = {
+            "algo": self.algo.state_dict(),
+            "progress": vars(self.progress).copy(),
+            "recent_returns": list(self.recent_returns),
+            "recent_lengths": list(self.recent_lengths),
+            "rng": {
+                "python": random.getstate(),
+                "numpy": np.random.get_state(),
+                "torch": torch.get_rng_state(),
+                "env": self.env.unwrapped.np_random.bit_generator.state,
+                "action_space": self.env.action_space.np_random.bit_generator.state,
+            },
+        }
+        tmp = self.checkpoint_path.with_suffix(".pt.tmp")
+        with open(tmp, "wb") as f:
+            torch.save(state, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.checkpoint_path)
+
+    def load_checkpoint(self) -> None:
+        state = torch.load(self.checkpoint_path, weights_only=False)
+        self.algo.load_state_dict(state["algo"])
+        self.progress = Progress(**state["progress"])
+        self.recent_returns.extend(state["recent_returns"])
+        self.recent_lengths.extend(state["recent_lengths"])
+        rng = state["rng"]
+        random.setstate(rng["python"])
+        np.random.set_state(rng["numpy"])
+        torch.set_rng_state(rng["torch"])
+        self.env.unwrapped.np_random.bit_generator.state = rng["env"]
+        self.env.action_space.np_random.bit_generator.state = rng["action_space"]

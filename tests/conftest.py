@@ -1,0 +1,39 @@
+"""Shared helpers: run ``train.py`` as a user would, in a subprocess, with a given run dir."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+# Offscreen rendering without a display; must be set before mujoco is first imported.
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+ROOT = Path(__file__).resolve().parent.parent
+# Small, fast budgets for tests: no progress bar, a few episodes per update.
+FAST = ["trainer.progress=false"]
+
+
+def train_command(run_dir: Path, *overrides: str) -> list[str]:
+    return [sys.executable, str(ROOT / "train.py"), f"hydra.run.dir={run_dir}", *FAST, *overrides]
+
+
+def train(run_dir: Path, *overrides: str, check: bool = True) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    result = subprocess.run(train_command(run_dir, *overrides), cwd=ROOT, capture_output=True, text=True, env=env)
+    if check and result.returncode != 0:
+        raise AssertionError(f"train.py failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+def read_summary(run_dir: Path) -> dict:
+    return json.loads((run_dir / "summary.json").read_text())
+
+
+@pytest.fixture
+def run_dir(tmp_path: Path) -> Path:
+    return tmp_path / "run"

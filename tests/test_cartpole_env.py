@@ -1,0 +1,136 @@
+"""The pole-balancing car: API conformance, physical parameters and physics sanity."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import envs  # noqa: F401
+from envs.cartpole import ANGLE_LIMIT
+
+
+def make(**kwargs) -> gym.Env:
+    return gym.make("rlcore/CartPole-v0", **kwargs)
+
+
+@pytest.mark.parametrize("task", ["balance", "swingup"])
+@pytest.mark.parametrize("actions", ["continuous", "discrete"])
+def test_env_checker_passes(task, actions):
+    check_env(make(task=task, actions=actions).unwrapped, skip_render_check=True)
+
+
+def test_physical_parameters_are_the_classic_ones():
+    wrapped = make()
+    env = wrapped.unwrapped
+    model = env.model
+    cart, pole = model.body("cart").id, model.body("pole").id
+    assert model.body_mass[cart] == pytest.approx(1.0)
+    assert model.body_mass[pole] == pytest.approx(0.1)
+    pole_geom = model.geom("pole")
+    assert 2 * pole_geom.size[1] == pytest.approx(1.0)  # capsule half-length 0.5 m
+    assert env.max_force == pytest.approx(10.0)
+    assert env.dt == pytest.approx(0.02)  # 50 Hz control
+    assert wrapped.spec.max_episode_steps == 1000
+
+
+def test_uncontrolled_pole_falls():
+    env = make()
+    env.reset(seed=0)
+    env.unwrapped.data.qpos[1] = 0.05
+    steps, terminated = 0, False
+    while not terminated and steps < 1000:
+        _, _, terminated, _, info = env.step(np.zeros(1, np.float32))
+        steps += 1
+    assert terminated and not info["is_success"]
+    assert steps < 150  # a 1 m pole tilted 0.05 rad falls past 12 degrees within 3 s
+
+
+def lqr_like_controller(obs: np.ndarray) -> np.ndarray:
+    """A hand-tuned state feedback u = -K s that keeps the pole up and the cart centred."""
+    x, theta, x_dot, theta_dot = obs
+    force = 1.0 * x + 30.0 * theta + 2.0 * x_dot + 6.0 * theta_dot
+    return np.array([np.clip(force / 10.0, -1, 1)], np.float32)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_state_feedback_balances_for_the_whole_episode(seed):
+    env = make()
+    obs, _ = env.reset(seed=seed)
+    steps = 0
+    while True:
+        obs, reward, terminated, truncated, info = env.step(lqr_like_controller(obs))
+        steps += 1
+        assert 0.0 <= reward <= 1.0
+        if terminated or truncated:
+            break
+    assert truncated and not terminated and steps == 1000 and info["is_success"]
+
+
+def test_balance_fails_when_the_cart_leaves_the_rail():
+    env = make()
+    env.reset(seed=0)
+    for _ in range(1000):
+        _, _, terminated, _, _ = env.step(np.ones(1, np.float32))
+        x, theta = env.unwrapped.data.qpos
+        if terminated:
+            break
+    assert terminated and (abs(x) > 2.4 or abs(theta) > ANGLE_LIMIT)
+
+
+def test_swingup_starts_hanging_and_never_terminates():
+    env = make(task="swingup", max_episode_steps=200)
+    obs, _ = env.reset(seed=0)
+    assert abs(abs(obs[1]) - math.pi) < 0.1
+    for step in range(200):
+        _, reward, terminated, truncated, info = env.step(np.ones(1, np.float32) * (-1) ** (step // 25))
+        assert not terminated
+    assert truncated and info["is_success"] is False
+
+
+def test_discrete_actions_apply_the_listed_forces():
+    env = make(actions="discrete", discrete_forces=(-10.0, 0.0, 10.0))
+    assert env.action_space == gym.spaces.Discrete(3)
+    env.reset(seed=0)
+    env.step(2)
+    assert env.unwrapped.data.qfrc_actuator[0] == pytest.approx(10.0)  # newtons on the slider
+    env.step(0)
+    assert env.unwrapped.data.qfrc_actuator[0] == pytest.approx(-10.0)
+
+
+def test_same_seed_same_episode():
+    def rollout(seed):
+        env = make()
+        obs, _ = env.reset(seed=seed)
+        trace = [obs]
+        for _ in range(50):
+            obs, *_ = env.step(lqr_like_controller(obs))
+            trace.append(obs)
+        return np.array(trace)
+
+    np.testing.assert_array_equal(rollout(3), rollout(3))
+    assert not np.array_equal(rollout(3), rollout(4))
+
+
+@pytest.mark.parametrize(
+    "bad", [{"task": "fly"}, {"actions": "both"}, {"actions": "discrete", "discrete_forces": (20.0, 0.0)}]
+)
+def test_bad_options_are_refused(bad):
+    with pytest.raises(ValueError, match=list(bad)[-1]):
+        make(**bad)
+
+
+def test_rgb_array_rendering_offscreen():
+    env = make(render_mode="rgb_array", width=160, height=120)
+    env.reset(seed=0)
+    try:
+        frame = env.render()
+    except (mujoco.FatalError, RuntimeError, AttributeError) as error:  # no usable OpenGL backend
+        pytest.skip(f"offscreen OpenGL rendering is not available here: {error}")
+    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
+    assert frame.std() > 1.0  # not a blank image
+    env.close()

@@ -1,0 +1,123 @@
+"""Config composition, schema defaults, and the one-line errors for bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+import subprocess
+import sys
+
+import pytest
+from hydra import compose, initialize_config_dir
+from omegaconf import OmegaConf
+
+from rlcore.algos import ALGORITHMS
+from rlcore.cli import CONFIG_DIR, preflight
+from rlcore.config import ENVIRONMENTS, register_schemas, validate
+from rlcore.run import build
+from rlcore.trainer import TrainerConfig
+
+from .conftest import ROOT
+
+register_schemas()
+
+VALID = [
+    ["algo=nfqca", "env=cartpole"],
+    ["algo=nfqca", "env=cartpole", "env.task=swingup"],
+    ["algo=nfq", "env=cartpole", "env.actions=discrete"],
+    ["experiment=nfq_cartpole"],
+]
+
+
+def composed(overrides: list[str]):
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        return compose("train", overrides=overrides)
+
+
+@pytest.mark.parametrize("overrides", VALID)
+def test_every_algo_env_pair_composes_and_builds(overrides):
+    experiment = validate(composed(overrides))
+    env, eval_env, algo = build(experiment)
+    obs, _ = env.reset(seed=0)
+    env.step(algo.act(obs, explore=True))
+
+
+def test_default_experiment_is_nfqca_on_the_balance_task():
+    experiment = validate(composed([]))
+    assert experiment.algo.name == "nfqca"
+    assert (experiment.env.name, experiment.env.task, experiment.env.actions) == ("cartpole", "balance", "continuous")
+
+
+def yaml_values(group: str, name: str) -> dict:
+    node = OmegaConf.load(CONFIG_DIR / group / f"{name}.yaml")
+    return {key: value for key, value in OmegaConf.to_container(node).items() if key != "defaults"}
+
+
+SCHEMAS = [("algo", name, config) for name, (_, config) in ALGORITHMS.items()]
+SCHEMAS += [("env", name, config) for name, config in ENVIRONMENTS.items()]
+SCHEMAS += [("trainer", "default", TrainerConfig)]
+
+
+@pytest.mark.parametrize("group,name,schema", SCHEMAS)
+def test_yaml_files_state_the_schema_defaults(group, name, schema):
+    """The YAML files document the defaults; they must not drift from the dataclasses."""
+    defaults = dataclasses.asdict(schema())
+    values = yaml_values(group, name)
+    assert values == {key: defaults[key] for key in values}
+    assert set(defaults) - set(values) <= {"name", "id"}
+
+
+BAD_INPUT = [
+    (["algo=foo"], "algo=foo is not available; choose one of: nfq, nfqca"),
+    (["env=bar"], "env=bar is not available; choose one of: cartpole"),
+    (["experiment=nope"], "experiment=nope is not available"),
+    (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
+    (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
+    (["foo=1"], "unknown key 'foo'; allowed keys: algo, env, trainer, seed"),
+    (["algo.gamma=abc"], "algo.gamma='abc' is not allowed; expected a value of type float"),
+    (["trainer.max_episodes=1.5"], "trainer.max_episodes=1.5 is not allowed; expected a value of type integer"),
+    (["algo.gamma=1.5"], "algo.gamma=1.5 is not allowed; 0 < gamma <= 1"),
+    (["algo.gamma=0"], "algo.gamma=0.0 is not allowed; 0 < gamma <= 1"),
+    (["algo.critic_epochs=0"], "algo.critic_epochs=0 is not allowed; critic_epochs >= 1"),
+    (["algo.exploration_noise=-0.1"], "algo.exploration_noise=-0.1 is not allowed"),
+    (["experiment=nfq_cartpole", "algo.epsilon=2"], "algo.epsilon=2.0 is not allowed; 0 <= epsilon <= 1"),
+    (["trainer.max_episodes=-1"], "trainer.max_episodes=-1 is not allowed; max_episodes >= 1"),
+    (["seed=-3"], "seed=-3 is not allowed; seed >= 0"),
+    (["env.task=fly"], "env.task='fly' is not allowed; one of ['balance', 'swingup']"),
+    (
+        ["algo=nfq"],
+        "env.actions='continuous' is not allowed; algo=nfq needs discrete actions: use env.actions=discrete",
+    ),
+    (["env.actions=discrete"], "algo=nfqca needs continuous actions"),
+    (["env.actions=discrete", "env.discrete_forces=[20,0]"], "forces within the motor's +-10 N"),
+    (["-m", "seed=1,2", "algo=nfqca,foo"], "algo=foo is not available"),
+]
+
+
+@pytest.mark.parametrize("argv,message", BAD_INPUT)
+def test_bad_input_is_one_line_naming_the_key(argv, message, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        preflight(argv)
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("error: ")
+    assert message in err
+
+
+def test_good_input_passes_preflight(capsys):
+    preflight(["algo=nfqca", "seed=3", "trainer.max_episodes=10"])
+    preflight(["-m", "seed=1,2", "algo=nfq", "env.actions=discrete"])
+    assert capsys.readouterr().err == ""
+
+
+def test_bad_input_exits_2_with_no_traceback_and_no_run_dir(tmp_path):
+    run_dir = tmp_path / "run"
+    result = subprocess.run(
+        [sys.executable, "train.py", f"hydra.run.dir={run_dir}", "algo.gamma=-1"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert result.returncode == 2
+    assert result.stderr == "error: algo.gamma=-1.0 is not allowed; 0 < gamma <= 1\n"
+    assert "Traceback" not in result.stdout
+    assert not run_dir.exists()

@@ -1,0 +1,117 @@
+"""Checkpoints: a run killed at any moment resumes where it stopped, with the same results."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+import torch
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+from rlcore.cli import run_job
+
+from .conftest import ROOT, read_summary, train, train_command
+
+# NFQ is the quickest learner; 8 updates of 5 episodes, never stopping early.
+SHORT_RUN = ["experiment=nfq_cartpole", "trainer.max_episodes=40", "trainer.stop_when_solved=false", "seed=7"]
+RESULT_KEYS = ["episodes_to_solve", "total_episodes", "total_steps", "iterations", "final_eval_return"]
+
+
+def scalars(run_dir: Path) -> dict[str, list[tuple[int, float]]]:
+    accumulator = EventAccumulator(str(run_dir))
+    accumulator.Reload()
+    return {tag: [(e.step, e.value) for e in accumulator.Scalars(tag)] for tag in accumulator.Tags()["scalars"]}
+
+
+def iterations_in_checkpoint(run_dir: Path) -> int:
+    try:
+        return torch.load(run_dir / "checkpoint.pt", weights_only=False)["progress"]["iterations"]
+    except (FileNotFoundError, EOFError, RuntimeError):
+        return 0
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory) -> Path:
+    run_dir = tmp_path_factory.mktemp("uninterrupted") / "run"
+    train(run_dir, *SHORT_RUN)
+    return run_dir
+
+
+def test_same_seed_gives_identical_results(uninterrupted, tmp_path):
+    again = tmp_path / "again"
+    train(again, *SHORT_RUN)
+    first, second = read_summary(uninterrupted), read_summary(again)
+    assert {k: first[k] for k in RESULT_KEYS} == {k: second[k] for k in RESULT_KEYS}
+    assert scalars(uninterrupted)["eval/mean_reward"] == scalars(again)["eval/mean_reward"]
+
+
+def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path):
+    run_dir = tmp_path / "killed"
+    process = subprocess.Popen(train_command(run_dir, *SHORT_RUN), cwd=ROOT, start_new_session=True)
+    deadline = time.time() + 120
+    while iterations_in_checkpoint(run_dir) < 3 and time.time() < deadline and process.poll() is None:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    reached = iterations_in_checkpoint(run_dir)
+    assert 3 <= reached < 8, "the run should have been killed part-way"
+    assert not (run_dir / "summary.json").exists()
+
+    resumed = train(run_dir, *SHORT_RUN)
+    assert f"resuming from {run_dir / 'checkpoint.pt'}" in resumed.stdout
+
+    expected, got = read_summary(uninterrupted), read_summary(run_dir)
+    assert {k: got[k] for k in RESULT_KEYS} == {k: expected[k] for k in RESULT_KEYS}
+    # TensorBoard: every curve continues with no duplicated and no missing step.
+    expected_curves, curves = scalars(uninterrupted), scalars(run_dir)
+    assert curves.keys() == expected_curves.keys()
+    for tag in ["rollout/ep_rew_mean", "eval/mean_reward", "train/q_loss", "time/episodes"]:
+        assert curves[tag] == expected_curves[tag], tag
+    # metrics.csv holds each (step, tag) once.
+    with open(run_dir / "metrics.csv") as f:
+        rows = [(row["step"], row["tag"]) for row in csv.DictReader(f)]
+    assert len(rows) == len(set(rows))
+
+
+def test_finished_run_is_not_run_again(uninterrupted):
+    before = read_summary(uninterrupted)
+    again = train(uninterrupted, *SHORT_RUN)
+    assert "has finished already" in again.stdout
+    assert read_summary(uninterrupted) == before
+
+
+def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch, capsys):
+    from hydra import compose, initialize_config_dir
+
+    from rlcore.algos.nfq import NFQ
+    from rlcore.cli import CONFIG_DIR
+    from rlcore.config import register_schemas
+    from rlcore.run import run
+
+    real_update = NFQ.update
+    calls = []
+
+    def update_that_diverges(self):
+        calls.append(1)
+        if len(calls) == 3:
+            self.buffer.rewards[:] = float("nan")
+        return real_update(self)
+
+    monkeypatch.setattr(NFQ, "update", update_that_diverges)
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        cfg = compose("train", overrides=[*SHORT_RUN, "trainer.progress=false"])
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    with pytest.raises(SystemExit) as exit_info:
+        run_job(run, cfg, run_dir)
+    assert exit_info.value.code == 3
+    err = capsys.readouterr().err
+    assert err.startswith("error: training diverged: train/q_loss became nan") and str(run_dir) in err
+    assert iterations_in_checkpoint(run_dir) == 2
+    assert not (run_dir / "summary.json").exists()
