@@ -8,6 +8,7 @@ actor_hidden: []          # [] = linear actor (tanh-squashed); e.g. [32] for an 
 critic_hidden: [20, 20]
 activation: tanh
 exploration_noise: 0.2    # std of the Gaussian added to the action in [-1, 1]
+saturation_penalty: 0.01  # weight of mean(z^2) on the actor's pre-tanh output z
 q_iterations: 10          # fitted-Q iterations (targets + fit) per update
 critic_epochs: 100        # at most this many Rprop epochs per critic fit
 actor_epochs: 20          # at most this many Rprop epochs per actor fit

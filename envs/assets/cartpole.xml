@@ -11,9 +11,11 @@
 
   <visual>
     <global offwidth="640" offheight="480"/>
+    <headlight ambient=".3 .3 .3" diffuse=".6 .6 .6"/>
   </visual>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1=".5 .65 .8" rgb2=".05 .05 .1" width="512" height="512"/>
     <texture name="grid" type="2d" builtin="checker" rgb1=".15 .2 .25" rgb2=".2 .25 .3" width="256" height="256"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance=".1"/>
     <material name="rail" rgba=".6 .6 .6 1"/>
@@ -23,7 +25,7 @@
 
   <worldbody>
     <light name="light" pos="0 -2 4" dir="0 0.5 -1"/>
-    <camera name="side" pos="0 -6 1.4" xyaxes="1 0 0 0 0 1" mode="fixed"/>
+    <camera name="side" pos="0 -5 1.3" xyaxes="1 0 0 0 0 1" mode="fixed"/>
     <!-- floor, for looks only: nothing collides in this model -->
     <geom name="floor" type="plane" pos="0 0 0" size="4 2 .1" material="grid" contype="0" conaffinity="0"/>
     <!-- the rail, 4.8 m long, 1 m above the floor -->

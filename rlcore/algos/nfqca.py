@@ -6,7 +6,9 @@ value. Each update, on *all* transitions collected so far, ``q_iterations`` time
 1. critic targets  y_i = r_i + gamma * Q(s'_i, pi(s'_i))      (y_i = r_i when s'_i is terminal)
 2. fit Q(s_i, a_i) ~ y_i, full-batch Rprop until the loss stops falling (NFQ-style)
 3. fit the actor by back-propagating the critic's gradient through it:
-   maximise mean_i Q(s_i, pi(s_i)), i.e. theta_pi += alpha * dQ/da * dpi/dtheta_pi;
+   maximise mean_i Q(s_i, pi(s_i)), i.e. theta_pi += alpha * dQ/da * dpi/dtheta_pi,
+   less ``saturation_penalty * mean_i z_i^2`` on the actor's pre-tanh output z: a saturated
+   tanh passes no gradient, and an actor stuck at full force never recovers;
 
 then collect more episodes with pi(s) + Gaussian exploration noise and start over.
 
@@ -37,6 +39,7 @@ class NFQCAConfig:
     critic_hidden: list[int] = field(default_factory=lambda: [20, 20])
     activation: str = "tanh"
     exploration_noise: float = 0.2
+    saturation_penalty: float = 0.01
     q_iterations: int = 10
     critic_epochs: int = 100
     actor_epochs: int = 20
@@ -49,6 +52,7 @@ class NFQCAConfig:
         check_hidden_layers("critic_hidden", self.critic_hidden)
         require(self.activation in ACTIVATIONS, "activation", self.activation, f"one of {sorted(ACTIVATIONS)}")
         require(self.exploration_noise >= 0, "exploration_noise", self.exploration_noise, "exploration_noise >= 0")
+        require(self.saturation_penalty >= 0, "saturation_penalty", self.saturation_penalty, "saturation_penalty >= 0")
         require(self.q_iterations >= 1, "q_iterations", self.q_iterations, "q_iterations >= 1")
         require(self.critic_epochs >= 1, "critic_epochs", self.critic_epochs, "critic_epochs >= 1")
         require(self.actor_epochs >= 1, "actor_epochs", self.actor_epochs, "actor_epochs >= 1")
@@ -63,9 +67,16 @@ class Actor(nn.Module):
         super().__init__()
         self.standardizer = standardizer
         self.net = mlp(obs_dim, hidden, action_dim, activation)
+        # Start near pi(s) = 0, so that the first episodes explore around a neutral policy
+        # rather than a saturated push to one side.
+        torch.nn.init.uniform_(self.net[-1].weight, -3e-3, 3e-3)
+        torch.nn.init.zeros_(self.net[-1].bias)
+
+    def preactivation(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.net(self.standardizer(obs))
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
-        return torch.tanh(self.net(self.standardizer(obs)))
+        return torch.tanh(self.preactivation(obs))
 
 
 class Critic(nn.Module):
@@ -116,7 +127,9 @@ class NFQCA:
         self.critic.standardizer.fit(obs)
 
         def actor_loss() -> torch.Tensor:
-            return -self.critic(obs, self.actor(obs)).mean()
+            preactivation = self.actor.preactivation(obs)
+            penalty = config.saturation_penalty * preactivation.pow(2).mean()
+            return -self.critic(obs, torch.tanh(preactivation)).mean() + penalty
 
         for _ in range(config.q_iterations):
             with torch.no_grad():

@@ -1,0 +1,92 @@
+"""Episodes to solve over many seeds: runs train.py once per seed and tabulates summary.json.
+
+    python scripts/bench_learning.py algo=nfqca [--seeds 10] [--jobs 1] [more overrides ...]
+
+Each seed runs as its own ``train.py`` process (one at a time by default, so wall times are not
+distorted by a neighbour) in ``runs/bench/<name>/seed<k>``; a seed whose run already has a
+``summary.json`` is not run again. The table -- median and IQR of ``episodes_to_solve`` over the
+solved seeds, the success rate, median wall time -- goes to ``benchmarks/<name>.{json,md}`` with
+the commit and machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from rlcore.provenance import ROOT, median_iqr, provenance
+
+
+def run_seed(overrides: list[str], run_dir: Path, seed: int) -> dict:
+    summary_path = run_dir / "summary.json"
+    if not summary_path.exists():
+        command = [sys.executable, str(ROOT / "train.py"), f"hydra.run.dir={run_dir}", f"seed={seed}"]
+        command += ["trainer.progress=false", *overrides]
+        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
+        if result.returncode != 0:
+            sys.exit(f"seed {seed} failed ({result.returncode}): {result.stderr.strip().splitlines()[-1:]}")
+    summary = json.loads(summary_path.read_text())
+    print(
+        f"seed {seed:3d}: episodes_to_solve={summary['episodes_to_solve']} wall_time_s={summary['wall_time_s']:.1f}",
+        flush=True,
+    )
+    return summary
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument("--jobs", type=int, default=1, help="runs at once (more than 1 distorts wall times)")
+    parser.add_argument("--name", help="results name; default: from the overrides")
+    parser.add_argument("overrides", nargs="*", help="train.py overrides, e.g. algo=nfq env.actions=discrete")
+    args = parser.parse_args()
+    name = args.name or "_".join(o.replace("=", "-").replace("/", "-") for o in args.overrides) or "default"
+    runs = ROOT / "runs" / "bench" / name
+
+    with ThreadPoolExecutor(args.jobs) as pool:
+        summaries = list(pool.map(lambda s: run_seed(args.overrides, runs / f"seed{s}", s), range(args.seeds)))
+
+    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
+    median, q25, q75 = median_iqr(solved)
+    wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
+    result = {
+        **provenance(),
+        "name": name,
+        "overrides": args.overrides,
+        "seeds": args.seeds,
+        "jobs": args.jobs,
+        "solved": len(solved),
+        "episodes_to_solve_median": median,
+        "episodes_to_solve_iqr": [q25, q75],
+        "wall_time_s_median": wall_median,
+        "wall_time_s_iqr": [wall_q25, wall_q75],
+        "runs": summaries,
+    }
+    out = ROOT / "benchmarks"
+    out.mkdir(exist_ok=True)
+    (out / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
+    rows = "\n".join(
+        f"| {s['seed']} | {s['episodes_to_solve']} | {s['total_episodes']} | {s['total_steps']} "
+        f"| {s['final_eval_return']:.1f} | {s['wall_time_s']:.1f} |"
+        for s in summaries
+    )
+    table = (
+        f"# Learning benchmark: {' '.join(args.overrides) or 'defaults'}\n\n"
+        f"commit {result['commit']}, {result['date']}, {result['machine']}, "
+        f"torch {result['torch']}, {args.jobs} run(s) at a time\n\n"
+        f"- solved: **{len(solved)}/{args.seeds}** seeds\n"
+        f"- episodes to solve (solved seeds): median **{median:g}**, IQR {q25:g}-{q75:g}\n"
+        f"- wall time per run: median **{wall_median:.1f} s**, IQR {wall_q25:.1f}-{wall_q75:.1f} s\n\n"
+        "| seed | episodes_to_solve | total_episodes | total_steps | final_eval_return | wall_time_s |\n"
+        f"|---|---|---|---|---|---|\n{rows}\n"
+    )
+    (out / f"{name}.md").write_text(table)
+    print(table)
+
+
+if __name__ == "__main__":
+    main()
