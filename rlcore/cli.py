@@ -27,6 +27,7 @@ from rlcore.run import build
 CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
+EXIT_INTERRUPTED = 130
 MAX_PREFLIGHT_COMBINATIONS = 64
 GROUPS = ("algo", "env", "trainer", "experiment")
 
@@ -126,3 +127,5 @@ def run_job(run, cfg, run_dir: Path) -> float:
         fail(str(error))
     except TrainingDiverged as error:
         fail(f"training diverged: {error}; the last good checkpoint is kept in {run_dir}", EXIT_DIVERGED)
+    except KeyboardInterrupt:
+        fail(f"interrupted; run again with hydra.run.dir={run_dir} to resume", EXIT_INTERRUPTED)

@@ -115,3 +115,18 @@ def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkey
     assert err.startswith("error: training diverged: train/q_loss became nan") and str(run_dir) in err
     assert iterations_in_checkpoint(run_dir) == 2
     assert not (run_dir / "summary.json").exists()
+
+
+def test_ctrl_c_says_how_to_resume(tmp_path):
+    run_dir = tmp_path / "interrupted"
+    process = subprocess.Popen(
+        train_command(run_dir, *SHORT_RUN), cwd=ROOT, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 120
+    while iterations_in_checkpoint(run_dir) < 1 and time.time() < deadline and process.poll() is None:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGINT)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130
+    assert err.strip().splitlines()[-1] == f"error: interrupted; run again with hydra.run.dir={run_dir} to resume"
+    assert (run_dir / "checkpoint.pt").exists()

@@ -10,7 +10,7 @@ activation: tanh
 exploration_noise: 0.2    # std of the Gaussian added to the action in [-1, 1]
 saturation_penalty: 0.01  # weight of mean(z^2) on the actor's pre-tanh output z
 q_iterations: 10          # fitted-Q iterations (targets + fit) per update
-critic_epochs: 100        # at most this many Rprop epochs per critic fit
-actor_epochs: 20          # at most this many Rprop epochs per actor fit
+critic_epochs: 30         # at most this many Rprop epochs per critic fit
+actor_epochs: 10          # at most this many Rprop epochs per actor fit
 tolerance: 1.0e-4         # a fit stops when the loss has not improved by this fraction ...
 patience: 10              # ... for this many epochs

@@ -41,8 +41,8 @@ class NFQCAConfig:
     exploration_noise: float = 0.2
     saturation_penalty: float = 0.01
     q_iterations: int = 10
-    critic_epochs: int = 100
-    actor_epochs: int = 20
+    critic_epochs: int = 30
+    actor_epochs: int = 10
     tolerance: float = 1e-4
     patience: int = 10
 

@@ -1,0 +1,53 @@
+"""Each algorithm learns to balance the pole from scratch within a small budget (fixed seeds).
+
+These runs could fail: an algorithm that does not learn never reaches an evaluation in which all
+greedy episodes last the full 1000 steps.
+"""
+
+from __future__ import annotations
+
+import pytest
+from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+from .conftest import read_summary, train
+
+SB3_TAGS = {
+    "rollout/ep_rew_mean",
+    "rollout/ep_len_mean",
+    "eval/mean_reward",
+    "eval/mean_ep_length",
+    "eval/success_rate",
+    "time/fps",
+    "time/episodes",
+}
+
+
+@pytest.mark.parametrize(
+    "overrides,budget,loss_tags",
+    [
+        (["experiment=nfq_cartpole", "seed=0"], 100, {"train/q_loss"}),
+        (["algo=nfqca", "seed=0"], 150, {"train/critic_loss", "train/actor_loss"}),
+    ],
+    ids=["nfq", "nfqca"],
+)
+def test_algorithm_balances_the_pole(run_dir, overrides, budget, loss_tags):
+    result = train(run_dir, *overrides, f"trainer.max_episodes={budget}")
+    summary = read_summary(run_dir)
+    assert summary["episodes_to_solve"] is not None, f"not solved within {budget} episodes: {summary}"
+    assert summary["episodes_to_solve"] == summary["total_episodes"] <= budget  # stop_when_solved
+    assert summary["final_eval_return"] > 500  # 1000 steps of reward close to 1
+    assert {"algo", "env", "seed", "total_steps", "wall_time_s"} <= summary.keys()
+    assert f"tensorboard --logdir {run_dir}" in result.stdout
+
+    events = EventAccumulator(str(run_dir))
+    events.Reload()
+    tags = set(events.Tags()["scalars"])
+    assert SB3_TAGS | loss_tags <= tags
+    assert events.Scalars("eval/success_rate")[-1].value == 1.0
+    steps = [event.step for event in events.Scalars("time/episodes")]
+    assert steps == sorted(steps) and steps[-1] == summary["total_steps"]  # step = environment steps
+    # hyperparameters live in the same run, not in a separate timestamped one
+    assert list(run_dir.glob("events.out.tfevents.*")) and not [
+        p for p in run_dir.iterdir() if p.is_dir() and p.name[0].isdigit()
+    ]
+    assert "_hparams_/experiment" in events.PluginTagToContent("hparams")
