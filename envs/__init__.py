@@ -1,6 +1,7 @@
 """MuJoCo environments of rlcore, registered with gymnasium on import.
 
-``import envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` available.
+``import envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` and
+``gymnasium.make("rlcore/GridWorld-v0", size=..., slip=..., task=...)`` available.
 """
 
 import os
@@ -12,5 +13,6 @@ if "DISPLAY" not in os.environ:
     os.environ.setdefault("MUJOCO_GL", "egl")
 
 gym.register(id="rlcore/CartPole-v0", entry_point="envs.cartpole:CartPoleEnv", max_episode_steps=1000)
+gym.register(id="rlcore/GridWorld-v0", entry_point="envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
-ENV_IDS = ("rlcore/CartPole-v0",)
+ENV_IDS = ("rlcore/CartPole-v0", "rlcore/GridWorld-v0")

@@ -13,6 +13,7 @@ from typing import Any
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 
+from envs import gridworld
 from envs.cartpole import ACTIONS, TASKS
 from rlcore.algos import ALGORITHMS
 from rlcore.errors import ConfigError, UnknownKeyError, require
@@ -53,7 +54,30 @@ class CartPoleConfig:
         }
 
 
-ENVIRONMENTS = {"cartpole": CartPoleConfig}
+@dataclass
+class GridWorldConfig:
+    """``rlcore/GridWorld-v0``, a finite MDP with a goal and a fire pit; ``actions`` is always discrete."""
+
+    name: str = "gridworld"
+    id: str = "rlcore/GridWorld-v0"
+    task: str = "corner"
+    actions: str = "discrete"
+    size: int = 15
+    slip: float = 0.0
+    max_episode_steps: int = 200
+
+    def __post_init__(self):
+        require(self.task in gridworld.TASKS, "task", self.task, f"one of {list(gridworld.TASKS)}")
+        require(self.actions == "discrete", "actions", self.actions, "the gridworld has discrete actions only")
+        require(self.size >= 3, "size", self.size, "size >= 3")
+        require(0 <= self.slip <= 1, "slip", self.slip, "0 <= slip <= 1")
+        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+
+    def make_kwargs(self) -> dict[str, Any]:
+        return {"size": self.size, "slip": self.slip, "task": self.task, "max_episode_steps": self.max_episode_steps}
+
+
+ENVIRONMENTS = {"cartpole": CartPoleConfig, "gridworld": GridWorldConfig}
 
 
 @dataclass
@@ -81,7 +105,7 @@ class Experiment:
     """A validated configuration: typed objects for every group."""
 
     algo: Any
-    env: CartPoleConfig
+    env: Any
     trainer: TrainerConfig
     seed: int
     optimized_metric: str

@@ -21,6 +21,7 @@ import envs  # noqa: F401  (registers the rlcore/* environments)
 from rlcore.algos import ALGORITHMS
 from rlcore.config import Experiment, validate
 from rlcore.logger import RunLogger
+from rlcore.rollout import Rollouts
 from rlcore.trainer import Trainer
 
 SUMMARY_FILE = "summary.json"
@@ -39,7 +40,8 @@ def build(experiment: Experiment) -> tuple[gym.Env, gym.Env, object]:
     env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
     eval_env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
     algo_class, _ = ALGORITHMS[experiment.algo.name]
-    algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed)
+    env_model = {"env_model": env.unwrapped} if getattr(algo_class, "uses_env_model", False) else {}
+    algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed, **env_model)
     return env, eval_env, algo
 
 
@@ -78,7 +80,12 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
     torch.set_num_threads(experiment.trainer.torch_threads)
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)
-    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed)
+    rollouts = None
+    if hasattr(algo, "ask"):
+        rollouts = Rollouts(
+            experiment.env.id, experiment.env.make_kwargs(), algo.layout, experiment.trainer.rollout_workers
+        )
+    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed, rollouts)
     resume_step = None
     if trainer.checkpoint_path.exists():
         trainer.load_checkpoint()
@@ -93,6 +100,8 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
         logger.close()
         env.close()
         eval_env.close()
+        if rollouts is not None:
+            rollouts.close()
 
     summary = {
         "algo": experiment.algo.name,

@@ -1,9 +1,14 @@
 """The training loop: collect episodes, update, evaluate the greedy policy, log, checkpoint.
 
-One *iteration* collects ``episodes_per_iteration`` episodes with the algorithm's behaviour policy
-and then calls ``algo.update()`` once. Every ``eval_every`` iterations the greedy policy is run on
-``eval_episodes`` fixed start states; the first evaluation in which all of them succeed sets
-``episodes_to_solve`` (training episodes consumed so far), the number the seeds measure learning by.
+One *iteration* of a step-based or batch learner (rlcore/algos/base.py) collects
+``episodes_per_iteration`` episodes with its behaviour policy, then calls ``algo.update()`` once.
+One iteration of an episodic policy-search learner (rlcore/algos/episodic.py) rolls out the
+population that ``algo.ask()`` returns -- batched across ``rollout_workers`` processes, each
+episode from its own seeded start state -- and hands the episodes to ``algo.tell()``.
+
+Every ``eval_every`` iterations the greedy policy is run on ``eval_episodes`` fixed start states;
+the first evaluation in which all of them succeed sets ``episodes_to_solve`` (training episodes
+consumed so far), the number the seeds measure learning by.
 """
 
 from __future__ import annotations
@@ -12,7 +17,7 @@ import os
 import random
 import time
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -20,9 +25,11 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rlcore.algos.base import Algorithm
-from rlcore.errors import require
+from rlcore.algos.base import Algorithm, check_finite
+from rlcore.algos.episodic import EpisodicAlgorithm
+from rlcore.errors import TrainingDiverged, require
 from rlcore.logger import RunLogger
+from rlcore.rollout import Rollouts, RolloutTask
 
 CHECKPOINT_FILE = "checkpoint.pt"
 ROLLOUT_WINDOW = 100  # episodes averaged in rollout/ep_rew_mean, as in Stable-Baselines3
@@ -39,11 +46,19 @@ class TrainerConfig:
     checkpoint_every: int = 1
     progress: bool = True
     torch_threads: int = 1
+    rollout_workers: int = 2
 
     def __post_init__(self):
-        for key in ("max_episodes", "episodes_per_iteration", "eval_every", "eval_episodes", "checkpoint_every"):
+        for key in (
+            "max_episodes",
+            "episodes_per_iteration",
+            "eval_every",
+            "eval_episodes",
+            "checkpoint_every",
+            "torch_threads",
+            "rollout_workers",
+        ):
             require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
-        require(self.torch_threads >= 1, "torch_threads", self.torch_threads, "torch_threads >= 1")
 
 
 @dataclass
@@ -64,14 +79,19 @@ class Trainer:
         self,
         env: gym.Env,
         eval_env: gym.Env,
-        algo: Algorithm,
+        algo: Algorithm | EpisodicAlgorithm,
         config: TrainerConfig,
         run_dir: Path,
         seed: int,
+        rollouts: Rollouts | None = None,
     ):
+        """``rollouts`` is required for an episodic algorithm (one with ``ask`` and ``tell``)."""
         self.env, self.eval_env, self.algo, self.config = env, eval_env, algo, config
+        self.rollouts = rollouts
+        self.episodic = hasattr(algo, "ask")
         self.run_dir = Path(run_dir)
         self.seed = seed
+        self.episode_seeds = np.random.default_rng([seed, 1])
         self.progress = Progress()
         self.recent_returns: deque[float] = deque(maxlen=ROLLOUT_WINDOW)
         self.recent_lengths: deque[int] = deque(maxlen=ROLLOUT_WINDOW)
@@ -89,16 +109,15 @@ class Trainer:
         wall_time_before = progress.wall_time_s
         bar = tqdm(total=config.max_episodes, initial=progress.episodes, unit="ep", disable=not config.progress)
         while not self._done():
-            iteration_steps = 0
-            for _ in range(config.episodes_per_iteration):
-                episode_return, length, _ = self._run_episode(self.env, explore=True)
+            episodes, losses = self._episodic_iteration() if self.episodic else self._step_based_iteration()
+            check_finite(losses)
+            for episode_return, length in episodes:
                 self.recent_returns.append(episode_return)
                 self.recent_lengths.append(length)
-                iteration_steps += length
-                progress.episodes += 1
+            iteration_steps = sum(length for _, length in episodes)
+            progress.episodes += len(episodes)
             progress.steps += iteration_steps
             session_steps += iteration_steps
-            losses = self.algo.update()
             progress.iterations += 1
             elapsed = time.perf_counter() - session_start
             progress.wall_time_s = wall_time_before + elapsed
@@ -113,7 +132,7 @@ class Trainer:
             if progress.iterations % config.eval_every == 0 or self._done():
                 metrics.update(self._evaluate())
             logger.log(progress.steps, progress.episodes, metrics)
-            bar.update(config.episodes_per_iteration)
+            bar.update(len(episodes))
             bar.set_postfix(
                 ret=f"{metrics['rollout/ep_rew_mean']:.1f}",
                 eval=f"{progress.last_eval_return:.1f}" if progress.last_eval_return is not None else "-",
@@ -124,6 +143,24 @@ class Trainer:
                 self.save_checkpoint()
         bar.close()
         return progress
+
+    def _step_based_iteration(self) -> tuple[list[tuple[float, int]], dict[str, float]]:
+        episodes = []
+        for _ in range(self.config.episodes_per_iteration):
+            episode_return, length, _ = self._run_episode(self.env, explore=True)
+            episodes.append((episode_return, length))
+        return episodes, self.algo.update()
+
+    def _episodic_iteration(self) -> tuple[list[tuple[float, int]], dict[str, float]]:
+        tasks = self.algo.ask()
+        # Common random numbers: the whole population starts from one state, new every iteration,
+        # so that its returns differ by the policies and not by the start states.
+        start_seed = int(self.episode_seeds.integers(2**31))
+        episodes = self.rollouts.run([replace(task, env_seed=start_seed) for task in tasks])
+        losses = self.algo.tell(episodes)
+        if not np.isfinite(self.algo.greedy_parameters()).all():
+            raise TrainingDiverged("the policy parameters became non-finite")
+        return [(e.episode_return, e.length) for e in episodes], losses
 
     def _done(self) -> bool:
         solved = self.progress.episodes_to_solve is not None
@@ -145,10 +182,13 @@ class Trainer:
 
     def _evaluate(self) -> dict[str, float]:
         """Greedy episodes from fixed start states (the same ones at every evaluation)."""
-        results = [
-            self._run_episode(self.eval_env, explore=False, seed=self.seed + EVAL_SEED_OFFSET + k)
-            for k in range(self.config.eval_episodes)
-        ]
+        seeds = [self.seed + EVAL_SEED_OFFSET + k for k in range(self.config.eval_episodes)]
+        if self.episodic:
+            theta = self.algo.greedy_parameters()
+            episodes = self.rollouts.run([RolloutTask(theta=theta, env_seed=seed) for seed in seeds])
+            results = [(e.episode_return, e.length, e.success) for e in episodes]
+        else:
+            results = [self._run_episode(self.eval_env, explore=False, seed=seed) for seed in seeds]
         returns, lengths, successes = zip(*results, strict=True)
         success_rate = float(np.mean(successes))
         progress = self.progress
@@ -176,6 +216,7 @@ class Trainer:
                 "torch": torch.get_rng_state(),
                 "env": self.env.unwrapped.np_random.bit_generator.state,
                 "action_space": self.env.action_space.np_random.bit_generator.state,
+                "episode_seeds": self.episode_seeds.bit_generator.state,
             },
         }
         tmp = self.checkpoint_path.with_suffix(".pt.tmp")
@@ -197,3 +238,4 @@ class Trainer:
         torch.set_rng_state(rng["torch"])
         self.env.unwrapped.np_random.bit_generator.state = rng["env"]
         self.env.action_space.np_random.bit_generator.state = rng["action_space"]
+        self.episode_seeds.bit_generator.state = rng["episode_seeds"]

@@ -25,6 +25,9 @@ VALID = [
     ["algo=nfqca", "env=cartpole", "env.task=swingup"],
     ["algo=nfq", "env=cartpole", "env.actions=discrete"],
     ["experiment=nfq_cartpole"],
+    ["algo=fd"],
+    ["algo=pgpe", "algo.policy=mlp"],
+    ["algo=cmaes", "env.task=swingup", "algo.policy=mlp", "algo.hidden=[8,8]"],
 ]
 
 
@@ -38,7 +41,10 @@ def test_every_algo_env_pair_composes_and_builds(overrides):
     experiment = validate(composed(overrides))
     env, eval_env, algo = build(experiment)
     obs, _ = env.reset(seed=0)
-    env.step(algo.act(obs, explore=True))
+    if hasattr(algo, "ask"):  # episodic policy search: a population of parameter vectors
+        assert all(task.theta.shape == (algo.layout.size,) for task in algo.ask())
+    else:
+        env.step(algo.act(obs, explore=True))
 
 
 def test_default_experiment_is_nfqca_on_the_balance_task():
@@ -67,7 +73,7 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 
 BAD_INPUT = [
-    (["algo=foo"], "algo=foo is not available; choose one of: nfq, nfqca"),
+    (["algo=foo"], "algo=foo is not available; choose one of: cmaes, fd, "),
     (["env=bar"], "env=bar is not available; choose one of: cartpole"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
@@ -90,6 +96,14 @@ BAD_INPUT = [
     (["env.actions=discrete"], "algo=nfqca needs continuous actions"),
     (["env.actions=discrete", "env.discrete_forces=[20,0]"], "forces within the motor's +-10 N"),
     (["-m", "seed=1,2", "algo=nfqca,foo"], "algo=foo is not available"),
+    (["algo=cmaes", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
+    (["algo=cmaes", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),
+    (["algo=pgpe", "algo.population=7"], "algo.population=7 is not allowed; an even number >= 2 (symmetric pairs)"),
+    (["algo=pgpe", "algo.sigma0=-1"], "algo.sigma0=-1.0 is not allowed; sigma0 > 0"),
+    (["algo=fd", "algo.perturbation=0"], "algo.perturbation=0.0 is not allowed; perturbation > 0"),
+    (["algo=fd", "algo.policy=rbf"], "algo.policy='rbf' is not allowed; one of ['linear', 'mlp']"),
+    (["algo=fd", "env.actions=discrete"], "algo=fd needs continuous actions"),
+    (["trainer.rollout_workers=0"], "trainer.rollout_workers=0 is not allowed; rollout_workers >= 1"),
 ]
 
 

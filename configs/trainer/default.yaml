@@ -3,10 +3,11 @@ defaults:
   - _self_
 
 max_episodes: 300          # training budget, in episodes
-episodes_per_iteration: 5  # episodes collected between two updates
+episodes_per_iteration: 5  # episodes between two updates (policy search: its population instead)
 eval_every: 1              # evaluate the greedy policy every this many iterations
 eval_episodes: 5           # greedy episodes per evaluation, from fixed start states
 stop_when_solved: true     # end the run at its first evaluation with success rate 1.0
 checkpoint_every: 1        # iterations between checkpoints
 progress: true             # progress bar on the console
 torch_threads: 1           # small networks run fastest on one thread
+rollout_workers: 2         # processes rolling out a policy-search population (1: in this process)

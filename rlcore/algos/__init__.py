@@ -1,9 +1,25 @@
 """The algorithms, one per file; ``ALGORITHMS`` maps each ``algo.name`` to (class, config)."""
 
+from rlcore.algos.cmaes import CMAES, CMAESConfig
+from rlcore.algos.fd import FD, FDConfig
+from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.algos.nfq import NFQ, NFQConfig
 from rlcore.algos.nfqca import NFQCA, NFQCAConfig
+from rlcore.algos.pgpe import PGPE, PGPEConfig
+from rlcore.algos.policy_iteration import PolicyIteration, PolicyIterationConfig
+from rlcore.algos.qlearning import QLearning, QLearningConfig
+from rlcore.algos.sarsa import Sarsa, SarsaConfig
+from rlcore.algos.value_iteration import ValueIteration, ValueIterationConfig
 
 ALGORITHMS = {
     "nfq": (NFQ, NFQConfig),
     "nfqca": (NFQCA, NFQCAConfig),
+    "value_iteration": (ValueIteration, ValueIterationConfig),
+    "policy_iteration": (PolicyIteration, PolicyIterationConfig),
+    "mc": (MonteCarlo, MonteCarloConfig),
+    "sarsa": (Sarsa, SarsaConfig),
+    "qlearning": (QLearning, QLearningConfig),
+    "fd": (FD, FDConfig),
+    "pgpe": (PGPE, PGPEConfig),
+    "cmaes": (CMAES, CMAESConfig),
 }

@@ -1,0 +1,10 @@
+# CMA-ES (Hansen & Ostermeier 2001) on the flat policy parameters, via the cma library.
+# See rlcore/algos/cmaes.py.
+defaults:
+  - /schema/algo/cmaes@_here_
+  - _self_
+
+policy: linear     # linear (a = W s + b, no hidden layer) | mlp
+hidden: [16]       # hidden widths of the mlp policy (tanh)
+population: 10     # policies sampled and rolled out per iteration (lambda)
+sigma0: 1.0        # initial step size

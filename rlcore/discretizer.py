@@ -1,0 +1,24 @@
+"""Continuous states to table rows: a uniform grid of boxes, as for tabular Q-learning on the cart-pole.
+
+Seed 002, "Drawbacks of standard RL" (p.52): "discretizing is possible, but deciding on the
+granularity of the discretization is difficult". Dimension i is cut into ``bins[i]`` equal
+intervals between ``low[i]`` and ``high[i]``; values beyond the range fall into the outermost
+interval, and a dimension with one bin is ignored. The box index is row-major over dimensions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class StateDiscretizer:
+    def __init__(self, bins: list[int], low: list[float], high: list[float]):
+        self.bins = np.asarray(bins, dtype=np.int64)
+        self.low = np.asarray(low, dtype=np.float64)
+        self.width = (np.asarray(high, dtype=np.float64) - self.low) / self.bins
+        self.n_states = int(np.prod(self.bins))
+        self.strides = np.cumprod(np.concatenate(([1], self.bins[:0:-1])))[::-1]
+
+    def __call__(self, obs: np.ndarray) -> int:
+        cells = np.floor((np.asarray(obs, dtype=np.float64) - self.low) / self.width).astype(np.int64)
+        return int(np.clip(cells, 0, self.bins - 1) @ self.strides)

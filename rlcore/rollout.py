@@ -1,0 +1,182 @@
+"""Batched rollouts of many policies, for episodic policy search (FD, PGPE, CMA-ES, REINFORCE, eNAC).
+
+A population of flat parameter vectors is rolled out as whole episodes, split across worker
+processes (``workers=2`` uses both cores of a 2-core machine); ``workers=1`` runs the same code in
+this process. Each episode carries its own environment seed and exploration seed, so the returns
+do not depend on how episodes are split across workers.
+
+Policies are evaluated here in numpy from the flat vector (``PolicyLayout``), so that worker
+processes need neither torch nor a copy of a network: the layout is the one of
+``torch.nn.utils.parameters_to_vector`` on the matching torch module (rlcore/policies.py).
+
+Exploration (seed 000 p.21, p.29), per episode:
+  * ``gaussian``: a_t = f(s_t; theta) + eps_t,        eps_t ~ N(0, diag(sigma^2)) at every step
+  * ``sde``:      a_t = f(s_t; theta) + Theta_e^T s_t, Theta_e ~ N(0, sigma^2) drawn once per episode
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+
+import envs  # noqa: F401  (registers the rlcore/* environments, also in worker processes)
+
+EXPLORATIONS = ("gaussian", "sde")
+
+
+@dataclass(frozen=True)
+class PolicyLayout:
+    """Shapes of a linear (``hidden=()``) or tanh-MLP policy a = f(s; theta), theta a flat vector."""
+
+    obs_dim: int
+    action_dim: int
+    hidden: tuple[int, ...] = ()
+
+    @property
+    def layer_shapes(self) -> list[tuple[int, int]]:
+        widths = [self.obs_dim, *self.hidden, self.action_dim]
+        return [(widths[i + 1], widths[i]) for i in range(len(widths) - 1)]
+
+    @property
+    def size(self) -> int:
+        return sum(out * (inp + 1) for out, inp in self.layer_shapes)
+
+    def layers(self, theta: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Split theta into (weight, bias) per layer, in torch's parameter order."""
+        layers, start = [], 0
+        for out, inp in self.layer_shapes:
+            weight = theta[start : start + out * inp].reshape(out, inp)
+            start += out * inp
+            layers.append((weight, theta[start : start + out]))
+            start += out
+        return layers
+
+    def forward(self, layers: list[tuple[np.ndarray, np.ndarray]], obs: np.ndarray) -> np.ndarray:
+        hidden = obs
+        for weight, bias in layers[:-1]:
+            hidden = np.tanh(weight @ hidden + bias)
+        weight, bias = layers[-1]
+        return weight @ hidden + bias
+
+
+@dataclass(frozen=True)
+class Exploration:
+    """Noise added to the policy's action in one episode; ``sigma`` per action dimension."""
+
+    kind: str
+    sigma: tuple[float, ...]
+    seed: int
+
+
+@dataclass
+class Episode:
+    """One rolled-out episode; observations and actions only when recorded."""
+
+    episode_return: float
+    length: int
+    success: bool
+    observations: np.ndarray | None = None
+    actions: np.ndarray | None = None
+    rewards: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class RolloutTask:
+    """One episode to roll out; the trainer fills in ``env_seed``."""
+
+    theta: np.ndarray
+    exploration: Exploration | None = None
+    record: bool = False
+    env_seed: int | None = None
+
+
+def run_episode(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
+    """Roll out a = f(s; theta) (+ exploration noise) for one whole episode."""
+    layers = layout.layers(np.asarray(task.theta, dtype=np.float64))
+    exploration = task.exploration
+    if exploration is not None:
+        noise_rng = np.random.default_rng(exploration.seed)
+        sigma = np.asarray(exploration.sigma)
+        if exploration.kind == "sde":
+            exploration_matrix = noise_rng.standard_normal((layout.obs_dim, layout.action_dim)) * sigma
+    observations, actions, rewards = [], [], []
+    obs, _ = env.reset(seed=task.env_seed)
+    episode_return, length = 0.0, 0
+    while True:
+        action = layout.forward(layers, obs)
+        if exploration is not None:
+            if exploration.kind == "gaussian":
+                action = action + sigma * noise_rng.standard_normal(layout.action_dim)
+            else:
+                action = action + exploration_matrix.T @ obs
+        if task.record:
+            observations.append(obs)
+            actions.append(action)
+        obs, reward, terminated, truncated, info = env.step(action.astype(np.float32))
+        episode_return += reward
+        length += 1
+        if task.record:
+            rewards.append(reward)
+        if terminated or truncated:
+            break
+    episode = Episode(episode_return, length, bool(info.get("is_success", False)))
+    if task.record:
+        episode.observations = np.asarray(observations)
+        episode.actions = np.asarray(actions)
+        episode.rewards = np.asarray(rewards)
+    return episode
+
+
+_worker_env: gym.Env | None = None
+_worker_layout: PolicyLayout | None = None
+
+
+def _init_worker(env_id: str, env_kwargs: dict, layout: PolicyLayout) -> None:
+    global _worker_env, _worker_layout
+    _worker_env = gym.make(env_id, **env_kwargs)
+    _worker_layout = layout
+
+
+def _run_chunk(tasks: list[RolloutTask]) -> list[Episode]:
+    return [run_episode(_worker_env, _worker_layout, task) for task in tasks]
+
+
+class Rollouts:
+    """Rolls out populations of policies on ``workers`` processes (1: in this process)."""
+
+    def __init__(self, env_id: str, env_kwargs: dict, layout: PolicyLayout, workers: int = 1):
+        self.layout = layout
+        self.workers = workers
+        self._env = None
+        self._pool = None
+        if workers == 1:
+            self._env = gym.make(env_id, **env_kwargs)
+        else:
+            self._pool = ProcessPoolExecutor(
+                max_workers=workers,
+                mp_context=multiprocessing.get_context("spawn"),
+                initializer=_init_worker,
+                initargs=(env_id, env_kwargs, layout),
+            )
+
+    def run(self, tasks: list[RolloutTask]) -> list[Episode]:
+        """Episodes in the order of ``tasks``."""
+        if self._pool is None:
+            return [run_episode(self._env, self.layout, task) for task in tasks]
+        # Interleaved chunks balance long and short episodes between the workers.
+        chunks = [tasks[i :: self.workers] for i in range(self.workers)]
+        results = list(self._pool.map(_run_chunk, chunks))
+        episodes: list[Episode] = [None] * len(tasks)  # type: ignore[list-item]
+        for i, chunk in enumerate(results):
+            episodes[i :: self.workers] = chunk
+        return episodes
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown()
+        if self._env is not None:
+            self._env.close()
