@@ -12,7 +12,15 @@ import gymnasium as gym
 if "DISPLAY" not in os.environ:
     os.environ.setdefault("MUJOCO_GL", "egl")
 
-gym.register(id="rlcore/CartPole-v0", entry_point="envs.cartpole:CartPoleEnv", max_episode_steps=1000)
+# The cart-pole steps in tight loops: it passes gymnasium's env checker in the tests, so the
+# passive checker and order-enforcing wrappers are left off and only TimeLimit remains.
+gym.register(
+    id="rlcore/CartPole-v0",
+    entry_point="envs.cartpole:CartPoleEnv",
+    max_episode_steps=1000,
+    disable_env_checker=True,
+    order_enforce=False,
+)
 gym.register(id="rlcore/GridWorld-v0", entry_point="envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
 ENV_IDS = ("rlcore/CartPole-v0", "rlcore/GridWorld-v0")

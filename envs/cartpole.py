@@ -116,13 +116,13 @@ class CartPoleEnv(gym.Env):
         if self._controls is None:
             control = min(1.0, max(-1.0, float(action[0])))
         else:
-            control = self._controls[int(action)]
+            control = float(self._controls[int(action)])
         self.data.ctrl[0] = control
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 
-        qpos, qvel = self.data.qpos, self.data.qvel
-        x, x_dot, theta_dot = qpos[0], qvel[0], qvel[1]
-        theta = (qpos[1] + math.pi) % (2 * math.pi) - math.pi
+        x, theta = self.data.qpos.tolist()  # python floats: cheaper than numpy scalars below
+        x_dot, theta_dot = self.data.qvel.tolist()
+        theta = (theta + math.pi) % (2 * math.pi) - math.pi
         upright = abs(theta) <= ANGLE_LIMIT
         self._upright_steps = self._upright_steps + 1 if upright else 0
 

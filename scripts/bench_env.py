@@ -1,11 +1,12 @@
 """Steps per second of rlcore/CartPole-v0 against the raw MuJoCo calls it makes.
 
-Both loops run side by side in one process, interleaved over several rounds: the environment
+Both loops run side by side in one process, interleaved over many short rounds: the environment
 returned by ``gym.make`` (with its wrappers) and a bare ``mj_step(model, data, nstep=frame_skip)``
-loop on the same model. The overhead ratio is env time / raw time per control step (median over
-rounds). Results go to ``benchmarks/env_step.{json,md}``.
+loop on the same model. The overhead ratio is env time / raw time per control step, from the
+fastest round of each loop (the estimate least disturbed by other load, as ``timeit`` does); the
+median of the per-round ratios is reported beside it. Results go to ``benchmarks/env_step.{json,md}``.
 
-    python scripts/bench_env.py [--steps 20000] [--rounds 7]
+    python scripts/bench_env.py [--steps 2000] [--rounds 51]
 """
 
 from __future__ import annotations
@@ -45,14 +46,14 @@ def time_raw(model: mujoco.MjModel, data: mujoco.MjData, frame_skip: int, steps:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=20000, help="control steps per loop and round")
-    parser.add_argument("--rounds", type=int, default=7)
+    parser.add_argument("--steps", type=int, default=2000, help="control steps per loop and round")
+    parser.add_argument("--rounds", type=int, default=51)
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks")
     args = parser.parse_args()
 
     env = gym.make("rlcore/CartPole-v0", task="swingup")  # swing-up never terminates: no resets
     raw = env.unwrapped
-    model, data = raw.model, mujoco.MjData(raw.model)
+    model, data = raw.model, raw.data  # the very calls the env makes, on its own model and data
     env_times, raw_times, ratios = [], [], []
     for _ in range(args.rounds):
         env_time = time_env(env, args.steps)
@@ -67,12 +68,12 @@ def main() -> None:
         "timestep_s": model.opt.timestep,
         "steps_per_round": args.steps,
         "rounds": args.rounds,
-        "env_steps_per_s": 1 / statistics.median(env_times),
-        "raw_steps_per_s": 1 / statistics.median(raw_times),
-        "env_us_per_step": 1e6 * statistics.median(env_times),
-        "raw_us_per_step": 1e6 * statistics.median(raw_times),
-        "overhead_ratio_median": statistics.median(ratios),
-        "overhead_ratio_per_round": ratios,
+        "env_steps_per_s": 1 / min(env_times),
+        "raw_steps_per_s": 1 / min(raw_times),
+        "env_us_per_step": 1e6 * min(env_times),
+        "raw_us_per_step": 1e6 * min(raw_times),
+        "overhead_ratio": min(env_times) / min(raw_times),
+        "overhead_ratio_median_of_rounds": statistics.median(ratios),
     }
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "env_step.json").write_text(json.dumps(result, indent=2) + "\n")
@@ -84,8 +85,8 @@ def main() -> None:
         "| loop | steps/s | us/step |\n|---|---|---|\n"
         f"| gym.make env | {result['env_steps_per_s']:.0f} | {result['env_us_per_step']:.1f} |\n"
         f"| raw mj_step | {result['raw_steps_per_s']:.0f} | {result['raw_us_per_step']:.1f} |\n\n"
-        f"Overhead ratio (median over rounds): **{result['overhead_ratio_median']:.3f}** "
-        f"(rounds: {', '.join(f'{r:.3f}' for r in ratios)})\n"
+        f"Overhead ratio (fastest rounds): **{result['overhead_ratio']:.3f}**; "
+        f"median of the per-round ratios: {result['overhead_ratio_median_of_rounds']:.3f}\n"
     )
     (args.out / "env_step.md").write_text(table)
     print(table)
