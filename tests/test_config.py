@@ -28,6 +28,13 @@ VALID = [
     ["algo=fd"],
     ["algo=pgpe", "algo.policy=mlp"],
     ["algo=cmaes", "env.task=swingup", "algo.policy=mlp", "algo.hidden=[8,8]"],
+    *[
+        [f"algo={algo}", "env=gridworld"]
+        for algo in ("value_iteration", "policy_iteration", "mc", "sarsa", "qlearning")
+    ],
+    ["algo=qlearning", "env=gridworld", "env.size=3", "env.slip=0.2", "env.task=anywhere"],
+    ["experiment=qlearning_cartpole"],
+    *[["experiment=qlearning_cartpole", f"algo={algo}"] for algo in ("mc", "sarsa")],
 ]
 
 
@@ -73,8 +80,8 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 
 BAD_INPUT = [
-    (["algo=foo"], "algo=foo is not available; choose one of: cmaes, fd, "),
-    (["env=bar"], "env=bar is not available; choose one of: cartpole"),
+    (["algo=foo"], "algo=foo is not available; choose one of: cmaes, "),
+    (["env=bar"], "env=bar is not available; choose one of: cartpole, gridworld"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
@@ -104,6 +111,21 @@ BAD_INPUT = [
     (["algo=fd", "algo.policy=rbf"], "algo.policy='rbf' is not allowed; one of ['linear', 'mlp']"),
     (["algo=fd", "env.actions=discrete"], "algo=fd needs continuous actions"),
     (["trainer.rollout_workers=0"], "trainer.rollout_workers=0 is not allowed; rollout_workers >= 1"),
+    (
+        ["algo=qlearning", "env.actions=discrete"],
+        "algo.bins=[] is not allowed; algo=qlearning needs a discrete observation space or a state discretizer: "
+        "set algo.bins, algo.low and algo.high (4 values each)",
+    ),
+    (["algo=sarsa", "env=gridworld", "algo.bins=[0]", "algo.low=[0]", "algo.high=[1]"], "algo.bins=[0] is not allowed"),
+    (["experiment=qlearning_cartpole", "algo.bins=[3,0,3,6]"], "at least 1 bin per state dimension"),
+    (["experiment=qlearning_cartpole", "algo.low=[0]"], "algo.low=[0.0] is not allowed; one value per entry of bins"),
+    (["algo=mc", "env=gridworld", "algo.bins=[3]", "algo.low=[0]", "algo.high=[1]"], "no discretizer for a discrete"),
+    (["algo=qlearning", "env=cartpole"], "algo=qlearning needs discrete actions: use env.actions=discrete"),
+    (["algo=value_iteration"], "algo=value_iteration needs the env's transition tables: use env=gridworld"),
+    (["algo=policy_iteration", "env=gridworld", "algo.gamma=1"], "0 < gamma < 1"),
+    (["algo=qlearning", "env=gridworld", "algo.learning_rate=0"], "algo.learning_rate=0.0 is not allowed"),
+    (["env=gridworld", "env.slip=1.5"], "env.slip=1.5 is not allowed; 0 <= slip <= 1"),
+    (["env=gridworld", "env.actions=continuous"], "the gridworld has discrete actions only"),
 ]
 
 

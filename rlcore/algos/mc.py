@@ -34,28 +34,33 @@ class MonteCarlo(TabularLearner):
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
         self.visits = np.zeros_like(self.q, dtype=np.int64)
-        self.episode: list[tuple[int, int, float]] = []  # (s_t, a_t, r_t) of the episode under way
-        self.finished: list[list[tuple[int, int, float]]] = []  # episodes that reached a terminal state
+        self.episodes: list[tuple[list[tuple[int, int, float]], int | None]] = []  # (s_t, a_t, r_t), cut at
+        self.episode: list[tuple[int, int, float]] = []  # the episode under way
         self.last_next_state: int | None = None
 
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
         state = self.state(obs)
         if self.episode and state != self.last_next_state:
-            self.episode = []  # a new episode: the last one was cut by the time limit
+            self._end_episode(cut_at=self.last_next_state)  # a new episode: the last one was cut
         self.episode.append((state, action, reward))
         self.last_next_state = self.state(next_obs)
         if terminated:
-            self.finished.append(self.episode)
-            self.episode = []
+            self._end_episode(cut_at=None)
+
+    def _end_episode(self, cut_at: int | None) -> None:
+        self.episodes.append((self.episode, cut_at))
+        self.episode = []
 
     def update(self) -> dict[str, float]:
-        for episode in self.finished:
-            episode_return = 0.0
+        if self.episode:
+            self._end_episode(cut_at=self.last_next_state)
+        for episode, cut_at in self.episodes:
+            episode_return = 0.0 if cut_at is None else self.epsilon_greedy_value(cut_at)
             for state, action, reward in reversed(episode):
                 episode_return = reward + self.config.gamma * episode_return
                 self.visits[state, action] += 1
                 self.step_towards(state, action, episode_return, 1.0 / self.visits[state, action])
-        self.episode, self.finished = [], []
+        self.episodes, self.last_next_state = [], None
         return self.losses()
 
     def state_dict(self) -> dict:

@@ -1,0 +1,65 @@
+"""The tabular learners and the state discretizer: each learner finds the optimal path on a small grid."""
+
+from __future__ import annotations
+
+import csv
+import json
+
+import numpy as np
+import pytest
+from hydra import compose, initialize_config_dir
+
+from rlcore.cli import CONFIG_DIR
+from rlcore.config import register_schemas
+from rlcore.discretizer import StateDiscretizer
+from rlcore.run import run
+
+register_schemas()
+
+
+def test_discretizer_numbers_the_boxes_row_major_and_clips_outside_the_range():
+    discretizer = StateDiscretizer(bins=[2, 3], low=[0.0, -1.0], high=[1.0, 2.0])
+    assert discretizer.n_states == 6
+    centres = [((i + 0.5) / 2, -1 + j + 0.5) for i in range(2) for j in range(3)]
+    assert [discretizer(np.array(c)) for c in centres] == list(range(6))
+    assert discretizer(np.array([-5.0, 9.0])) == 2 and discretizer(np.array([5.0, -9.0])) == 3
+
+
+def test_a_dimension_with_one_bin_is_ignored():
+    discretizer = StateDiscretizer(bins=[1, 4], low=[0.0, 0.0], high=[1.0, 1.0])
+    assert discretizer(np.array([-100.0, 0.3])) == discretizer(np.array([100.0, 0.3])) == 1
+
+
+def train_in_process(run_dir, overrides: list[str]) -> dict:
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        cfg = compose("train", overrides=["trainer.progress=false", *overrides])
+    run(cfg, run_dir)
+    return json.loads((run_dir / "summary.json").read_text())
+
+
+def logged(run_dir, tag: str) -> list[float]:
+    with open(run_dir / "metrics.csv", newline="") as f:
+        return [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == tag]
+
+
+@pytest.mark.parametrize("algo,budget", [("qlearning", 300), ("sarsa", 300), ("mc", 500)])
+def test_learner_finds_the_optimal_path_on_a_5x5_grid(tmp_path, algo, budget):
+    """Success means the greedy episode reaches the goal with DP's optimal return (-7 + 10 = 3)."""
+    summary = train_in_process(
+        tmp_path, [f"algo={algo}", "env=gridworld", "env.size=5", f"trainer.max_episodes={budget}"]
+    )
+    assert summary["episodes_to_solve"] is not None, f"{algo} not optimal within {budget} episodes: {summary}"
+    assert summary["final_eval_return"] == pytest.approx(3.0)
+    assert len(logged(tmp_path, "train/value_error_mean")) == summary["iterations"]  # the learning curve vs V*
+
+
+@pytest.mark.parametrize("algo", ["value_iteration", "policy_iteration"])
+def test_dp_solves_the_15x15_grid_at_its_first_update(tmp_path, algo):
+    summary = train_in_process(tmp_path, [f"algo={algo}", "env=gridworld"])
+    assert summary["episodes_to_solve"] == 5 and summary["final_eval_return"] == pytest.approx(-17.0)
+
+
+def test_qlearning_on_the_discretized_cartpole_balances_the_pole(tmp_path):
+    summary = train_in_process(tmp_path, ["experiment=qlearning_cartpole", "seed=0", "trainer.max_episodes=300"])
+    assert summary["episodes_to_solve"] is not None, f"not solved within 300 episodes: {summary}"
+    assert logged(tmp_path, "train/q_loss") and not logged(tmp_path, "train/value_error_mean")  # no model
