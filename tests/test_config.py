@@ -28,6 +28,9 @@ VALID = [
     ["algo=fd"],
     ["algo=pgpe", "algo.policy=mlp"],
     ["algo=cmaes", "env.task=swingup", "algo.policy=mlp", "algo.hidden=[8,8]"],
+    ["algo=reinforce", "algo.exploration=sde"],
+    ["algo=enac"],
+    ["algo=npg", "algo.policy=mlp"],
     *[
         [f"algo={algo}", "env=gridworld"]
         for algo in ("value_iteration", "policy_iteration", "mc", "sarsa", "qlearning")
@@ -110,6 +113,10 @@ BAD_INPUT = [
     (["algo=fd", "algo.perturbation=0"], "algo.perturbation=0.0 is not allowed; perturbation > 0"),
     (["algo=fd", "algo.policy=rbf"], "algo.policy='rbf' is not allowed; one of ['linear', 'mlp']"),
     (["algo=fd", "env.actions=discrete"], "algo=fd needs continuous actions"),
+    (["algo=reinforce", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),
+    (["algo=enac", "algo.exploration=ou"], "algo.exploration='ou' is not allowed; one of ['gaussian', 'sde']"),
+    (["algo=enac", "algo.estimator=svd"], "algo.estimator='svd' is not allowed; one of ['regression', 'fisher']"),
+    (["algo=npg", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
     (["trainer.rollout_workers=0"], "trainer.rollout_workers=0 is not allowed; rollout_workers >= 1"),
     (
         ["algo=qlearning", "env.actions=discrete"],

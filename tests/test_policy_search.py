@@ -72,3 +72,55 @@ def test_policy_search_balances_the_pole_with_a_linear_policy(run_dir, algo, see
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"{algo} not solved within {budget} episodes: {summary}"
     assert summary["final_eval_return"] > 500
+
+
+def one_dimensional_episode(theta: float, sigma: float, rng: np.random.Generator, steps: int = 5):
+    """An episode of the 1-D linear controller a = theta * s + eps of seed 000 p.24-25."""
+    from rlcore.rollout import Episode
+
+    states = rng.normal(0, 1, (steps, 1))
+    actions = theta * states + sigma * rng.standard_normal((steps, 1))
+    return Episode(0.0, steps, False, observations=states, actions=actions)
+
+
+def test_score_vector_matches_the_closed_form_of_the_1d_linear_controller():
+    """grad_theta log pi = (a - theta s) s / sigma^2, grad_sigma log pi = ((a - theta s)^2 - sigma^2) / sigma^3."""
+    from rlcore.likelihood import score_vectors
+
+    layout = PolicyLayout(obs_dim=1, action_dim=1)  # a = w s + b; the seed's controller has b = 0
+    theta, sigma = 0.7, 0.4
+    episode = one_dimensional_episode(theta, sigma, np.random.default_rng(0))
+    psi = score_vectors(layout, np.array([theta, 0.0]), np.log([sigma]), [episode], "gaussian")[0]
+    s, a = episode.observations[:, 0], episode.actions[:, 0]
+    expected_theta = ((a - theta * s) * s / sigma**2).sum()
+    expected_sigma = (((a - theta * s) ** 2 - sigma**2) / sigma**3).sum()
+    assert psi[0] == pytest.approx(expected_theta)
+    assert psi[2] / sigma == pytest.approx(expected_sigma)  # psi holds d/d(log sigma) = sigma * d/d(sigma)
+
+
+@pytest.mark.parametrize("estimator", ["reinforce", "enac", "fisher"])
+def test_likelihood_ratio_updates_ascend_j(estimator):
+    """J(theta) = -sum_t (a_t - 2 s_t)^2 is largest at theta = 2: from theta = 0 every estimate points up."""
+    from rlcore.algos.enac import enac_gradient, fisher_natural_gradient
+    from rlcore.algos.reinforce import reinforce_gradient
+    from rlcore.likelihood import score_vectors
+
+    gradient = {"reinforce": reinforce_gradient, "enac": enac_gradient, "fisher": fisher_natural_gradient}[estimator]
+    rng = np.random.default_rng(1)
+    layout = PolicyLayout(obs_dim=1, action_dim=1)
+    theta, sigma = np.array([0.0, 0.0]), 0.5
+    episodes = [one_dimensional_episode(theta[0], sigma, rng) for _ in range(200)]
+    returns = np.array([-((e.actions[:, 0] - 2 * e.observations[:, 0]) ** 2).sum() for e in episodes])
+    direction = gradient(score_vectors(layout, theta, np.log([sigma]), episodes, "gaussian"), returns)
+    assert direction[0] > 0 and abs(direction[1]) < direction[0]  # towards theta = 2; the bias b stays put
+
+
+def test_sde_noise_is_fixed_within_an_episode_and_scales_with_the_state():
+    layout = PolicyLayout(obs_dim=4, action_dim=1)
+    rollouts = Rollouts("rlcore/CartPole-v0", {}, layout, workers=1)
+    task = RolloutTask(theta=np.zeros(5), exploration=Exploration("sde", (0.5,), seed=3), record=True, env_seed=0)
+    episode = rollouts.run([task])[0]
+    rollouts.close()
+    # a = Theta_e^T s with one Theta_e for the whole episode: the actions are a linear function of the states
+    solution, residual, *_ = np.linalg.lstsq(episode.observations, episode.actions, rcond=None)
+    assert np.allclose(episode.observations @ solution, episode.actions, atol=1e-9)

@@ -1,6 +1,7 @@
 """The algorithms, one per file; ``ALGORITHMS`` maps each ``algo.name`` to (class, config)."""
 
 from rlcore.algos.cmaes import CMAES, CMAESConfig
+from rlcore.algos.enac import ENAC, ENACConfig, NPGConfig
 from rlcore.algos.fd import FD, FDConfig
 from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.algos.nfq import NFQ, NFQConfig
@@ -8,6 +9,7 @@ from rlcore.algos.nfqca import NFQCA, NFQCAConfig
 from rlcore.algos.pgpe import PGPE, PGPEConfig
 from rlcore.algos.policy_iteration import PolicyIteration, PolicyIterationConfig
 from rlcore.algos.qlearning import QLearning, QLearningConfig
+from rlcore.algos.reinforce import Reinforce, ReinforceConfig
 from rlcore.algos.sarsa import Sarsa, SarsaConfig
 from rlcore.algos.value_iteration import ValueIteration, ValueIterationConfig
 
@@ -22,4 +24,7 @@ ALGORITHMS = {
     "fd": (FD, FDConfig),
     "pgpe": (PGPE, PGPEConfig),
     "cmaes": (CMAES, CMAESConfig),
+    "reinforce": (Reinforce, ReinforceConfig),
+    "enac": (ENAC, ENACConfig),
+    "npg": (ENAC, NPGConfig),
 }

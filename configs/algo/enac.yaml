@@ -1,0 +1,13 @@
+# Episodic natural actor-critic (Peters & Schaal 2008). See rlcore/algos/enac.py.
+defaults:
+  - /schema/algo/enac@_here_
+  - _self_
+
+policy: linear          # linear (a = W s + b, no hidden layer) | mlp
+hidden: [16]            # hidden widths of the mlp policy (tanh)
+population: 20          # episodes of the stochastic policy per gradient estimate
+exploration: gaussian   # gaussian (noise on every action) | sde (state-dependent, redrawn per episode)
+sigma0: 0.3             # initial exploration std, in action units
+step_size: 0.5          # length of each (normalised) step of [theta, log sigma]
+learn_sigma: true       # adapt sigma along the gradient too
+estimator: regression   # regression (eNAC) | fisher (Kakade's NPG)
