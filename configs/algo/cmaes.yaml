@@ -6,5 +6,5 @@ defaults:
 
 policy: linear     # linear (a = W s + b, no hidden layer) | mlp
 hidden: [16]       # hidden widths of the mlp policy (tanh)
-population: 10     # policies sampled and rolled out per iteration (lambda)
-sigma0: 1.0        # initial step size
+population: 8      # policies sampled and rolled out per iteration (lambda)
+sigma0: 1.5        # initial step size

@@ -29,8 +29,8 @@ with warnings.catch_warnings():  # cma warns on import when matplotlib (its opti
 @dataclass
 class CMAESConfig(PolicySearchConfig):
     name: str = "cmaes"
-    population: int = 10
-    sigma0: float = 1.0
+    population: int = 8
+    sigma0: float = 1.5
 
     def __post_init__(self):
         super().__post_init__()
