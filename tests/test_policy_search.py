@@ -65,7 +65,7 @@ def test_batched_and_sequential_rollouts_give_identical_episodes():
 
 @pytest.mark.parametrize(
     "algo,seed,budget",
-    [("cmaes", 1, 200), ("pgpe", 1, 300), ("fd", 2, 800)],
+    [("cmaes", 0, 200), ("pgpe", 1, 300), ("fd", 2, 800), ("reinforce", 0, 800)],
 )
 def test_policy_search_balances_the_pole_with_a_linear_policy(run_dir, algo, seed, budget):
     train(run_dir, f"algo={algo}", f"seed={seed}", f"trainer.max_episodes={budget}")
