@@ -41,6 +41,13 @@ def median_curve(curves: list[dict[int, float]], episodes: list[int]) -> list[fl
     return [float(np.median([curve[e] for curve in curves])) for e in episodes]
 
 
+def median_and_iqr(result: dict) -> str:
+    if not result["solved"]:
+        return "-"
+    q25, q75 = result["episodes_to_solve_iqr"]
+    return f"{result['episodes_to_solve_median']:g} ({q25:g}-{q75:g})"
+
+
 def plot(curves: dict[str, dict[str, list[float]]], episodes: list[int], path: Path) -> bool:
     try:
         import matplotlib
@@ -105,10 +112,9 @@ def main() -> None:
     has_png = plot(curves, episodes, out / "gridworld.png")
 
     summary_rows = "\n".join(
-        f"| {algo} | {r['solved']}/{args.seeds} | {r['episodes_to_solve_median']:g} "
-        f"({r['episodes_to_solve_iqr'][0]:g}-{r['episodes_to_solve_iqr'][1]:g}) "
-        f"| {r['final_greedy_optimal']}/{args.seeds} "
-        f"| {', '.join(str(s['episodes_to_solve']) for s in r['runs'])} |"
+        f"| {algo} | {r['solved']}/{args.seeds} | {median_and_iqr(r)} | {r['final_greedy_optimal']}/{args.seeds} "
+        f"| {', '.join(str(s['episodes_to_solve']) for s in r['runs'])} "
+        f"| {', '.join(format(s['final_eval_return'], 'g') for s in r['runs'])} |"
         for algo, r in results.items()
     )
     curve_header = " | ".join(f"{algo} mean / max" for algo in args.algos)
@@ -124,8 +130,9 @@ def main() -> None:
         f"15x15 deterministic grid, start in the corner; optimal return {optimal_return:g} (value iteration). "
         f"{args.seeds} seeds, {args.episodes} training episodes each, greedy evaluation after every "
         "5 episodes; solved = the greedy episode reaches the goal with the optimal return.\n\n"
-        "| algo | solved | episodes to solve, median (IQR) | final greedy policy optimal | per seed |\n"
-        f"|---|---|---|---|---|\n{summary_rows}\n\n"
+        "| algo | solved | episodes to solve, median (IQR) | final greedy policy optimal "
+        "| episodes to solve per seed | final greedy return per seed |\n"
+        f"|---|---|---|---|---|---|\n{summary_rows}\n\n"
         f"Value error |max_a Q(s, a) - V*(s)| over the {int((~grid.terminal).sum())} non-terminal states, "
         "median over seeds "
         "(V* of the learners' discount 0.99; SARSA and MC estimate the epsilon-greedy policy's values, "

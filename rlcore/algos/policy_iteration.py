@@ -53,7 +53,12 @@ class PolicyIteration:
     uses_env_model = True
 
     def __init__(
-        self, config: PolicyIterationConfig, observation_space, action_space, seed: int, env_model: gym.Env = None
+        self,
+        config: PolicyIterationConfig,
+        observation_space,
+        action_space,
+        seed: int,
+        env_model: gym.Env | None = None,
     ):
         self.config = config
         self.model = require_model(env_model, config.name)

@@ -88,7 +88,7 @@ class ValueIteration:
     uses_env_model = True
 
     def __init__(
-        self, config: ValueIterationConfig, observation_space, action_space, seed: int, env_model: gym.Env = None
+        self, config: ValueIterationConfig, observation_space, action_space, seed: int, env_model: gym.Env | None = None
     ):
         self.config = config
         self.model = require_model(env_model, config.name)
