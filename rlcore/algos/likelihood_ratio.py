@@ -21,10 +21,10 @@ from rlcore.rollout import EXPLORATIONS, Episode, Exploration, RolloutTask
 
 @dataclass
 class LikelihoodRatioConfig(PolicySearchConfig):
-    population: int = 20
+    population: int = 10
     exploration: str = "gaussian"
     sigma0: float = 0.3
-    step_size: float = 0.5
+    step_size: float = 1.0
     learn_sigma: bool = True
 
     def __post_init__(self):
