@@ -1,0 +1,31 @@
+"""One markdown table of every learning benchmark in benchmarks/ (as written by bench_learning.py).
+
+python scripts/bench_table.py            # prints the table, for the README
+"""
+
+from __future__ import annotations
+
+import json
+
+from rlcore.provenance import ROOT
+
+
+def main() -> None:
+    rows = []
+    for path in sorted((ROOT / "benchmarks").glob("*.json")):
+        result = json.loads(path.read_text())
+        if "episodes_to_solve_median" not in result:
+            continue  # another benchmark's results
+        q25, q75 = result["episodes_to_solve_iqr"]
+        rows.append(
+            f"| `{' '.join(result['overrides'])}` | {result['solved']}/{result['seeds']} "
+            f"| {result['episodes_to_solve_median']:g} | {q25:g}-{q75:g} "
+            f"| {result['wall_time_s_median']:.1f} | {result['commit']} | [{path.stem}](benchmarks/{path.stem}.md) |"
+        )
+    print("| overrides | solved | median episodes to solve | IQR | median wall time (s) | commit | details |")
+    print("|---|---|---|---|---|---|---|")
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()
