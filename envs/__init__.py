@@ -23,4 +23,4 @@ gym.register(
 )
 gym.register(id="rlcore/GridWorld-v0", entry_point="envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
-ENV_IDS = ("rlcore/CartPole-v0", "rlcore/GridWorld-v0")
+MUJOCO_ENV_IDS = ("rlcore/CartPole-v0",)  # these render rgb_array frames offscreen
