@@ -27,10 +27,21 @@ lint: $(STAMP)
 	$(PYTHON) -m ruff check .
 	$(PYTHON) -m ruff format --check .
 
+# Every benchmark of the README, one run at a time (about an hour on 2 cores).
 bench: $(STAMP)
 	$(PYTHON) scripts/bench_env.py
+	$(PYTHON) scripts/bench_rollouts.py
 	$(PYTHON) scripts/bench_learning.py algo=nfqca
-	$(PYTHON) scripts/bench_learning.py algo=nfq
+	$(PYTHON) scripts/bench_learning.py experiment=nfq_cartpole
+	for algo in cmaes pgpe fd reinforce; do \
+		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 --seeds 20 || exit 1; \
+	done
+	for algo in enac npg; do \
+		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 --seeds 10 || exit 1; \
+	done
+	$(PYTHON) scripts/bench_gridworld.py --seeds 10
+	$(PYTHON) scripts/bench_learning.py experiment=qlearning_cartpole trainer.max_episodes=3000 --seeds 20
+	$(PYTHON) scripts/bench_table.py
 
 clean:
 	rm -rf runs .pytest_cache
