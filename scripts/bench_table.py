@@ -17,9 +17,12 @@ def main() -> None:
         if "episodes_to_solve_median" not in result:
             continue  # another benchmark's results
         q25, q75 = result["episodes_to_solve_iqr"]
+        solved = result["solved"] > 0
+        median = f"{result['episodes_to_solve_median']:g}" if solved else "-"
+        iqr = f"{q25:g}-{q75:g}" if solved else "-"
         rows.append(
             f"| `{' '.join(result['overrides'])}` | {result['solved']}/{result['seeds']} "
-            f"| {result['episodes_to_solve_median']:g} | {q25:g}-{q75:g} "
+            f"| {median} | {iqr} "
             f"| {result['wall_time_s_median']:.1f} | {result['commit']} | [{path.stem}](benchmarks/{path.stem}.md) |"
         )
     print("| overrides | solved | median episodes to solve | IQR | median wall time (s) | commit | details |")
