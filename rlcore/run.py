@@ -20,9 +20,10 @@ from omegaconf import DictConfig, OmegaConf
 import envs  # noqa: F401  (registers the rlcore/* environments)
 from rlcore.algos import ALGORITHMS
 from rlcore.config import Experiment, validate
+from rlcore.errors import ConfigError
 from rlcore.logger import RunLogger
 from rlcore.rollout import Rollouts
-from rlcore.trainer import Trainer
+from rlcore.trainer import CHECKPOINT_FILE, Trainer, checkpoint_identity
 
 SUMMARY_FILE = "summary.json"
 HPARAM_METRICS = ["eval/mean_reward", "eval/success_rate", "rollout/ep_rew_mean"]
@@ -62,6 +63,21 @@ def flat_hparams(cfg: DictConfig) -> dict:
     return hparams
 
 
+def run_identity(cfg: DictConfig) -> dict:
+    """The settings a resumed run must share with the run that wrote the checkpoint (not the budget)."""
+    return {key: value for key, value in flat_hparams(cfg).items() if not key.startswith("trainer/")}
+
+
+def check_same_run(stored: dict, current: dict, run_dir: Path) -> None:
+    for key, value in current.items():
+        if stored.get(key) != value:
+            raise ConfigError(
+                key.replace("/", "."),
+                value,
+                f"{run_dir} was started with {stored.get(key)!r}; resume with that value or choose a new hydra.run.dir",
+            )
+
+
 def write_json_atomically(path: Path, data: dict) -> None:
     tmp = path.with_suffix(".json.tmp")
     tmp.write_text(json.dumps(data, indent=2) + "\n")
@@ -77,6 +93,9 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
         print(f"{run_dir} has finished already (summary.json); nothing to do")
         return objective(summary, experiment)
 
+    identity = run_identity(cfg)
+    if (run_dir / CHECKPOINT_FILE).exists():
+        check_same_run(checkpoint_identity(run_dir / CHECKPOINT_FILE), identity, run_dir)
     torch.set_num_threads(experiment.trainer.torch_threads)
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)
@@ -85,7 +104,7 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
         rollouts = Rollouts(
             experiment.env.id, experiment.env.make_kwargs(), algo.layout, experiment.trainer.rollout_workers
         )
-    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed, rollouts)
+    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed, rollouts, identity)
     resume_step = None
     if trainer.checkpoint_path.exists():
         trainer.load_checkpoint()

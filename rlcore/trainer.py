@@ -84,10 +84,13 @@ class Trainer:
         run_dir: Path,
         seed: int,
         rollouts: Rollouts | None = None,
+        identity: dict | None = None,
     ):
-        """``rollouts`` is required for an episodic algorithm (one with ``ask`` and ``tell``)."""
+        """``rollouts`` is required for an episodic algorithm (one with ``ask`` and ``tell``);
+        ``identity`` (the settings that define the run) is stored in every checkpoint."""
         self.env, self.eval_env, self.algo, self.config = env, eval_env, algo, config
         self.rollouts = rollouts
+        self.identity = identity or {}
         self.episodic = hasattr(algo, "ask")
         self.run_dir = Path(run_dir)
         self.seed = seed
@@ -206,6 +209,7 @@ class Trainer:
     def save_checkpoint(self) -> None:
         """Write the whole training state atomically: a kill leaves the old or the new file."""
         state = {
+            "identity": self.identity,
             "algo": self.algo.state_dict(),
             "progress": vars(self.progress).copy(),
             "recent_returns": list(self.recent_returns),
@@ -239,3 +243,8 @@ class Trainer:
         self.env.unwrapped.np_random.bit_generator.state = rng["env"]
         self.env.action_space.np_random.bit_generator.state = rng["action_space"]
         self.episode_seeds.bit_generator.state = rng["episode_seeds"]
+
+
+def checkpoint_identity(path: Path) -> dict:
+    """The identity stored in a checkpoint: the settings of the run that wrote it."""
+    return torch.load(path, weights_only=False)["identity"]

@@ -130,3 +130,23 @@ def test_ctrl_c_says_how_to_resume(tmp_path):
     assert process.returncode == 130
     assert err.strip().splitlines()[-1] == f"error: interrupted; run again with hydra.run.dir={run_dir} to resume"
     assert (run_dir / "checkpoint.pt").exists()
+
+
+def test_resuming_with_other_settings_is_refused(tmp_path):
+    run_dir = tmp_path / "run"
+    process = subprocess.Popen(train_command(run_dir, *SHORT_RUN), cwd=ROOT, start_new_session=True)
+    deadline = time.time() + 120
+    while iterations_in_checkpoint(run_dir) < 1 and time.time() < deadline and process.poll() is None:
+        time.sleep(0.05)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    result = train(run_dir, *SHORT_RUN, "algo.gamma=0.9", check=False)
+    assert result.returncode == 2
+    assert result.stderr.strip().splitlines()[-1] == (
+        f"error: algo.gamma=0.9 is not allowed; {run_dir} was started with 0.98; "
+        "resume with that value or choose a new hydra.run.dir"
+    )
+    assert (run_dir / "checkpoint.pt").exists()  # the interrupted run is kept
+    # a larger budget is not a different run
+    longer = [o for o in SHORT_RUN if not o.startswith("trainer.max_episodes")] + ["trainer.max_episodes=45"]
+    assert train(run_dir, *longer).returncode == 0
