@@ -35,6 +35,19 @@ def iterations_in_checkpoint(run_dir: Path) -> int:
         return 0
 
 
+def interrupt_after(run_dir: Path, iterations: int, sig: signal.Signals) -> subprocess.CompletedProcess:
+    """Start SHORT_RUN in ``run_dir``, send ``sig`` once ``iterations`` are checkpointed, wait for the end."""
+    process = subprocess.Popen(
+        train_command(run_dir, *SHORT_RUN), cwd=ROOT, stderr=subprocess.PIPE, text=True, start_new_session=True
+    )
+    deadline = time.time() + 120
+    while iterations_in_checkpoint(run_dir) < iterations and time.time() < deadline and process.poll() is None:
+        time.sleep(0.05)
+    os.killpg(process.pid, sig)
+    _, err = process.communicate(timeout=60)
+    return subprocess.CompletedProcess(process.args, process.returncode, "", err)
+
+
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory) -> Path:
     run_dir = tmp_path_factory.mktemp("uninterrupted") / "run"
@@ -52,12 +65,7 @@ def test_same_seed_gives_identical_results(uninterrupted, tmp_path):
 
 def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path):
     run_dir = tmp_path / "killed"
-    process = subprocess.Popen(train_command(run_dir, *SHORT_RUN), cwd=ROOT, start_new_session=True)
-    deadline = time.time() + 120
-    while iterations_in_checkpoint(run_dir) < 3 and time.time() < deadline and process.poll() is None:
-        time.sleep(0.05)
-    os.killpg(process.pid, signal.SIGKILL)
-    process.wait()
+    interrupt_after(run_dir, 3, signal.SIGKILL)
     reached = iterations_in_checkpoint(run_dir)
     assert 3 <= reached < 8, "the run should have been killed part-way"
     assert not (run_dir / "summary.json").exists()
@@ -119,27 +127,16 @@ def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkey
 
 def test_ctrl_c_says_how_to_resume(tmp_path):
     run_dir = tmp_path / "interrupted"
-    process = subprocess.Popen(
-        train_command(run_dir, *SHORT_RUN), cwd=ROOT, stderr=subprocess.PIPE, text=True, start_new_session=True
-    )
-    deadline = time.time() + 120
-    while iterations_in_checkpoint(run_dir) < 1 and time.time() < deadline and process.poll() is None:
-        time.sleep(0.05)
-    os.killpg(process.pid, signal.SIGINT)
-    _, err = process.communicate(timeout=60)
-    assert process.returncode == 130
-    assert err.strip().splitlines()[-1] == f"error: interrupted; run again with hydra.run.dir={run_dir} to resume"
+    interrupted = interrupt_after(run_dir, 1, signal.SIGINT)
+    assert interrupted.returncode == 130
+    last_line = interrupted.stderr.strip().splitlines()[-1]
+    assert last_line == f"error: interrupted; run again with hydra.run.dir={run_dir} to resume"
     assert (run_dir / "checkpoint.pt").exists()
 
 
 def test_resuming_with_other_settings_is_refused(tmp_path):
     run_dir = tmp_path / "run"
-    process = subprocess.Popen(train_command(run_dir, *SHORT_RUN), cwd=ROOT, start_new_session=True)
-    deadline = time.time() + 120
-    while iterations_in_checkpoint(run_dir) < 1 and time.time() < deadline and process.poll() is None:
-        time.sleep(0.05)
-    os.killpg(process.pid, signal.SIGKILL)
-    process.wait()
+    interrupt_after(run_dir, 1, signal.SIGKILL)
     result = train(run_dir, *SHORT_RUN, "algo.gamma=0.9", check=False)
     assert result.returncode == 2
     assert result.stderr.strip().splitlines()[-1] == (
