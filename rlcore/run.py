@@ -136,4 +136,6 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
         "wall_time_s": round(progress.wall_time_s, 3),
     }
     write_json_atomically(summary_path, summary)
+    solved = f"solved after {progress.episodes_to_solve} episodes" if progress.episodes_to_solve else "not solved"
+    print(f"{solved}; final greedy return {progress.last_eval_return:.1f}; {progress.episodes} episodes in total")
     return objective(summary, experiment)
