@@ -8,6 +8,6 @@ hidden: [16]            # hidden widths of the mlp policy (tanh)
 population: 10          # episodes of the stochastic policy per gradient estimate
 exploration: gaussian   # gaussian (noise on every action) | sde (state-dependent, redrawn per episode)
 sigma0: 0.3             # initial exploration std, in action units
-step_size: 1.0          # length of each (normalised) step of [theta, log sigma]
+step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
 learn_sigma: true       # adapt sigma along the gradient too
 estimator: fisher       # regression (eNAC) | fisher (Kakade's NPG)

@@ -24,7 +24,7 @@ class LikelihoodRatioConfig(PolicySearchConfig):
     population: int = 10
     exploration: str = "gaussian"
     sigma0: float = 0.3
-    step_size: float = 1.0
+    step_size: float = 0.7
     learn_sigma: bool = True
 
     def __post_init__(self):
