@@ -38,6 +38,8 @@ VALID = [
     ["algo=qlearning", "env=gridworld", "env.size=3", "env.slip=0.2", "env.task=anywhere"],
     ["experiment=qlearning_cartpole"],
     *[["experiment=qlearning_cartpole", f"algo={algo}"] for algo in ("mc", "sarsa")],
+    ["experiment=lspi_cartpole"],
+    ["algo=actor_critic"],
 ]
 
 
@@ -83,7 +85,7 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 
 BAD_INPUT = [
-    (["algo=foo"], "algo=foo is not available; choose one of: cmaes, "),
+    (["algo=foo"], "algo=foo is not available; choose one of: actor_critic, cmaes, "),
     (["env=bar"], "env=bar is not available; choose one of: cartpole, gridworld"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
@@ -133,6 +135,12 @@ BAD_INPUT = [
     (["algo=qlearning", "env=gridworld", "algo.learning_rate=0"], "algo.learning_rate=0.0 is not allowed"),
     (["env=gridworld", "env.slip=1.5"], "env.slip=1.5 is not allowed; 0 <= slip <= 1"),
     (["env=gridworld", "env.actions=continuous"], "the gridworld has discrete actions only"),
+    (["algo=lspi"], "algo=lspi needs discrete actions: use env.actions=discrete"),
+    (["algo=actor_critic", "env.actions=discrete"], "algo=actor_critic needs continuous actions"),
+    (["experiment=lspi_cartpole", "algo.centres=[3,0,3,3]"], "at least 1 centre per state dimension"),
+    (["algo=actor_critic", "algo.widths=[1,1,0,1]"], "algo.widths=[1.0, 1.0, 0.0, 1.0] is not allowed; widths > 0"),
+    (["algo=actor_critic", "algo.centres=[3,3]"], "algo.low=[-2.4, -0.21, -2.0, -3.0] is not allowed; one value per"),
+    (["experiment=lspi_cartpole", "algo.ridge=-1"], "algo.ridge=-1.0 is not allowed; ridge >= 0"),
 ]
 
 

@@ -1,8 +1,10 @@
 """The algorithms, one per file; ``ALGORITHMS`` maps each ``algo.name`` to (class, config)."""
 
+from rlcore.algos.actor_critic import ActorCritic, ActorCriticConfig
 from rlcore.algos.cmaes import CMAES, CMAESConfig
 from rlcore.algos.enac import ENAC, ENACConfig, NPGConfig
 from rlcore.algos.fd import FD, FDConfig
+from rlcore.algos.lspi import LSPI, LSPIConfig
 from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.algos.nfq import NFQ, NFQConfig
 from rlcore.algos.nfqca import NFQCA, NFQCAConfig
@@ -21,6 +23,8 @@ ALGORITHMS = {
     "mc": (MonteCarlo, MonteCarloConfig),
     "sarsa": (Sarsa, SarsaConfig),
     "qlearning": (QLearning, QLearningConfig),
+    "lspi": (LSPI, LSPIConfig),
+    "actor_critic": (ActorCritic, ActorCriticConfig),
     "fd": (FD, FDConfig),
     "pgpe": (PGPE, PGPEConfig),
     "cmaes": (CMAES, CMAESConfig),

@@ -1,0 +1,140 @@
+"""Least-squares policy iteration (Lagoudakis & Parr 2003) with Gaussian RBF features.
+
+Seed 002, "Bellman residual" and "LSPI" (p.67-70). Q(s, a) = w^T phi(s, a), where phi(s, a) is
+the RBF vector of s (:mod:`rlcore.features`) in the block of action a and zeros elsewhere. The
+first ``n_random_episodes`` training episodes act uniformly at random; the first ``update()``
+after them runs policy iteration on that fixed batch of transitions (s, a, r, s')::
+
+    w = 0;  pi(s) = argmax_a w^T phi(s, a)
+    repeat at most max_iterations times:
+        A = sum phi(s, a) (phi(s, a) - gamma phi(s', pi(s')))^T + ridge * I     (phi(s', .) = 0 if s' terminal)
+        b = sum phi(s, a) r
+        w_new = A^-1 b                                                          (LSTDQ)
+        stop when ||w_new - w|| < tolerance;  w = w_new
+
+and every later episode acts greedily, pi(s) = argmax_a w^T phi(s, a). Needs discrete actions
+(``env.actions=discrete``). Episodes are counted from the transitions: one starts wherever an
+observation is not the previous transition's next observation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+
+from rlcore.algos.base import check_finite
+from rlcore.errors import ConfigError, check_discount, require
+from rlcore.features import RBFConfig, RBFFeatures
+
+
+@dataclass
+class LSPIConfig(RBFConfig):
+    name: str = "lspi"
+    gamma: float = 0.95
+    n_random_episodes: int = 100
+    max_iterations: int = 20
+    tolerance: float = 1e-3
+    ridge: float = 1e-3
+
+    def __post_init__(self):
+        super().__post_init__()
+        check_discount(self.gamma)
+        require(self.n_random_episodes >= 1, "n_random_episodes", self.n_random_episodes, "n_random_episodes >= 1")
+        require(self.max_iterations >= 1, "max_iterations", self.max_iterations, "max_iterations >= 1")
+        require(self.tolerance >= 0, "tolerance", self.tolerance, "tolerance >= 0")
+        require(self.ridge >= 0, "ridge", self.ridge, "ridge >= 0")
+
+
+def lstdq(features: np.ndarray, rewards: np.ndarray, next_features: np.ndarray, gamma: float, ridge: float):
+    """Solve A w = b: rows of ``features`` are phi(s, a), of ``next_features`` phi(s', pi(s')) (0: terminal)."""
+    a_matrix = features.T @ (features - gamma * next_features) + ridge * np.eye(features.shape[1])
+    return np.linalg.solve(a_matrix, features.T @ rewards)
+
+
+class LSPI:
+    def __init__(self, config: LSPIConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
+        if not isinstance(action_space, gym.spaces.Discrete):
+            raise ConfigError("env.actions", "continuous", "algo=lspi needs discrete actions: use env.actions=discrete")
+        obs_dim = observation_space.shape[0]
+        require(
+            len(config.centres) == obs_dim,
+            "algo.centres",
+            list(config.centres),
+            f"one centre count per observation dimension ({obs_dim})",
+        )
+        self.config = config
+        self.n_actions = int(action_space.n)
+        self.rbf = RBFFeatures.from_config(config)
+        self.rng = np.random.default_rng(seed)
+        self.weights = None  # (rbf.size, n_actions) once policy iteration has run
+        self.transitions: list[tuple[np.ndarray, int, float, np.ndarray, bool]] = []
+        self.episodes_seen = 0
+
+    def q_values(self, states: np.ndarray) -> np.ndarray:
+        return self.rbf(states) @ self.weights
+
+    def act(self, obs: np.ndarray, explore: bool) -> int:
+        if self.weights is None:
+            return int(self.rng.integers(self.n_actions))
+        return int(self.q_values(obs).argmax())
+
+    def observe(self, obs, action, reward, next_obs, terminated) -> None:
+        if self.weights is not None:
+            return
+        if not self.transitions or not np.array_equal(obs, self.transitions[-1][3]):
+            self.episodes_seen += 1
+        self.transitions.append((np.array(obs, dtype=np.float64), int(action), float(reward), next_obs, terminated))
+
+    def update(self) -> dict[str, float]:
+        if self.weights is not None or self.episodes_seen < self.config.n_random_episodes:
+            return {}
+        config = self.config
+        obs, actions, rewards, next_obs, terminated = (
+            np.array(column) for column in zip(*self.transitions, strict=True)
+        )
+        state_features, next_state_features = self.rbf(obs), self.rbf(next_obs)
+        next_state_features[terminated] = 0.0
+        features = self.state_action_features(state_features, actions)
+        weights = np.zeros(self.rbf.size * self.n_actions)
+        for iterations in range(1, config.max_iterations + 1):  # noqa: B007 (reported below)
+            next_actions = (next_state_features @ weights.reshape(self.n_actions, -1).T).argmax(axis=1)
+            next_features = self.state_action_features(next_state_features, next_actions)
+            new_weights = lstdq(features, rewards, next_features, config.gamma, config.ridge)
+            weight_change = float(np.linalg.norm(new_weights - weights))
+            weights = new_weights
+            if weight_change < config.tolerance:
+                break
+        td_errors = rewards + config.gamma * next_features @ weights - features @ weights
+        self.weights = weights.reshape(self.n_actions, -1).T
+        self.transitions = []
+        losses = {
+            "td_error": float(np.mean(td_errors**2)),
+            "weight_change": weight_change,
+            "policy_iterations": float(iterations),
+            "samples": float(len(rewards)),
+        }
+        check_finite(losses)
+        return losses
+
+    def state_action_features(self, state_features: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """phi(s, a): the state's features in the block of its action, zeros in the others."""
+        n, size = state_features.shape
+        features = np.zeros((n, self.n_actions, size))
+        features[np.arange(n), actions] = state_features
+        return features.reshape(n, -1)
+
+    def state_dict(self) -> dict:
+        return {
+            "weights": self.weights,
+            "transitions": list(self.transitions),
+            "episodes_seen": self.episodes_seen,
+            "rng": self.rng.bit_generator.state,
+        }
+
+    def load_state_dict(self, state: dict) -> None:
+        self.weights = state["weights"]
+        self.transitions = list(state["transitions"])
+        self.episodes_seen = state["episodes_seen"]
+        self.rng.bit_generator.state = state["rng"]
