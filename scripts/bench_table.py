@@ -23,7 +23,7 @@ def main() -> None:
         rows.append(
             f"| `{' '.join(result['overrides'])}` | {result['solved']}/{result['seeds']} "
             f"| {median} | {iqr} "
-            f"| {result['wall_time_s_median']:.1f} | {result['commit']} | [{path.stem}](benchmarks/{path.stem}.md) |"
+            f"| {result['wall_time_s_median']:.1f} | {result['commit']} | [details](benchmarks/{path.stem}.md) |"
         )
     print("| overrides | solved | median episodes to solve | IQR | median wall time (s) | commit | details |")
     print("|---|---|---|---|---|---|---|")
