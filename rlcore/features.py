@@ -74,7 +74,14 @@ class RBFFeatures:
         self.size = len(self.centres) + int(constant)
 
     @classmethod
-    def from_config(cls, config: RBFConfig) -> RBFFeatures:
+    def from_config(cls, config: RBFConfig, obs_dim: int) -> RBFFeatures:
+        """The features an algorithm's RBF settings describe, for observations of ``obs_dim`` values."""
+        require(
+            len(config.centres) == obs_dim,
+            "algo.centres",
+            list(config.centres),
+            f"one centre count per observation dimension ({obs_dim})",
+        )
         return cls(config.centres, config.low, config.high, config.widths, config.normalised, config.constant)
 
     def __call__(self, states: np.ndarray) -> np.ndarray:

@@ -52,16 +52,9 @@ class ActorCritic:
             raise ConfigError(
                 "env.actions", "discrete", "algo=actor_critic needs continuous actions: use env.actions=continuous"
             )
-        obs_dim = observation_space.shape[0]
-        require(
-            len(config.centres) == obs_dim,
-            "algo.centres",
-            list(config.centres),
-            f"one centre count per observation dimension ({obs_dim})",
-        )
         self.config = config
         self.low, self.high = action_space.low.astype(np.float64), action_space.high.astype(np.float64)
-        self.rbf = RBFFeatures.from_config(config)
+        self.rbf = RBFFeatures.from_config(config, observation_space.shape[0])
         self.critic_weights = np.full(self.rbf.size, config.initial_value)
         self.actor_weights = np.zeros((self.rbf.size, action_space.shape[0]))
         self.rng = np.random.default_rng(seed)

@@ -57,16 +57,9 @@ class LSPI:
     def __init__(self, config: LSPIConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         if not isinstance(action_space, gym.spaces.Discrete):
             raise ConfigError("env.actions", "continuous", "algo=lspi needs discrete actions: use env.actions=discrete")
-        obs_dim = observation_space.shape[0]
-        require(
-            len(config.centres) == obs_dim,
-            "algo.centres",
-            list(config.centres),
-            f"one centre count per observation dimension ({obs_dim})",
-        )
         self.config = config
         self.n_actions = int(action_space.n)
-        self.rbf = RBFFeatures.from_config(config)
+        self.rbf = RBFFeatures.from_config(config, observation_space.shape[0])
         self.rng = np.random.default_rng(seed)
         self.weights = None  # (rbf.size, n_actions) once policy iteration has run
         self.transitions: list[tuple[np.ndarray, int, float, np.ndarray, bool]] = []
