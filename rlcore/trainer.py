@@ -25,7 +25,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rlcore.algos.base import Algorithm, check_finite
+from rlcore.algos.base import Algorithm, check_finite_losses
 from rlcore.algos.episodic import EpisodicAlgorithm
 from rlcore.errors import TrainingDiverged, require
 from rlcore.logger import RunLogger
@@ -113,7 +113,7 @@ class Trainer:
         bar = tqdm(total=config.max_episodes, initial=progress.episodes, unit="ep", disable=not config.progress)
         while not self._done():
             episodes, losses = self._episodic_iteration() if self.episodic else self._step_based_iteration()
-            check_finite(losses)
+            check_finite_losses(losses)
             for episode_return, length in episodes:
                 self.recent_returns.append(episode_return)
                 self.recent_lengths.append(length)

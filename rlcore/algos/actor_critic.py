@@ -25,7 +25,6 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from rlcore.algos.base import check_finite
 from rlcore.errors import ConfigError, check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
 
@@ -84,7 +83,6 @@ class ActorCritic:
         """Learning happens step by step in ``observe``; this reports the mean squared TD error."""
         losses = {"td_error": self.squared_td_error_sum / max(self.steps, 1)}
         self.squared_td_error_sum, self.steps = 0.0, 0
-        check_finite(losses)
         return losses
 
     def state_dict(self) -> dict:

@@ -33,11 +33,15 @@ class Algorithm(Protocol):
     def load_state_dict(self, state: dict[str, Any]) -> None: ...
 
 
-def check_finite(losses: dict[str, float], *networks: torch.nn.Module) -> None:
-    """Raise :class:`TrainingDiverged` if a loss or a weight is NaN or infinite."""
+def check_finite_losses(losses: dict[str, float]) -> None:
+    """Raise :class:`TrainingDiverged` if a loss is NaN or infinite (the trainer checks every update)."""
     for name, value in losses.items():
         if not math.isfinite(value):
             raise TrainingDiverged(f"train/{name} became {value}")
+
+
+def check_finite_weights(*networks: torch.nn.Module) -> None:
+    """Raise :class:`TrainingDiverged` if a network weight is NaN or infinite."""
     for network in networks:
         for name, parameter in network.named_parameters():
             if not torch.isfinite(parameter).all():

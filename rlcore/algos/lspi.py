@@ -24,7 +24,6 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from rlcore.algos.base import check_finite
 from rlcore.errors import ConfigError, check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
 
@@ -108,7 +107,6 @@ class LSPI:
             "policy_iterations": float(iterations),
             "samples": float(len(rewards)),
         }
-        check_finite(losses)
         return losses
 
     def state_action_features(self, state_features: np.ndarray, actions: np.ndarray) -> np.ndarray:

@@ -21,7 +21,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from rlcore.algos.base import check_finite
+from rlcore.algos.base import check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import ConfigError, check_discount, check_hidden_layers, require
 from rlcore.fitting import minimise_rprop
@@ -90,7 +90,7 @@ class NFQ:
                 td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
             )
         losses = {"q_loss": loss, "fit_epochs": float(epochs)}
-        check_finite(losses, self.q)
+        check_finite_weights(self.q)
         return losses
 
     def state_dict(self) -> dict:

@@ -24,7 +24,7 @@ import numpy as np
 import torch
 from torch import nn
 
-from rlcore.algos.base import check_finite
+from rlcore.algos.base import check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import ConfigError, check_discount, check_hidden_layers, require
 from rlcore.fitting import minimise_rprop
@@ -153,7 +153,7 @@ class NFQCA:
             "critic_epochs": float(critic_epochs),
             "actor_epochs": float(actor_epochs),
         }
-        check_finite(losses, self.actor, self.critic)
+        check_finite_weights(self.actor, self.critic)
         return losses
 
     def state_dict(self) -> dict:

@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
-from rlcore.algos.base import check_finite
 from rlcore.algos.value_iteration import model_of, solve_values
 from rlcore.discretizer import StateDiscretizer
 from rlcore.errors import ConfigError, check_discount, require
@@ -132,7 +131,6 @@ class TabularLearner:
         if self.optimal_values is not None:
             error = np.abs(self.q.max(axis=1) - self.optimal_values)[self.nonterminal]
             losses.update(value_error_mean=float(error.mean()), value_error_max=float(error.max()))
-        check_finite(losses)
         return losses
 
     def state_dict(self) -> dict:
