@@ -198,13 +198,6 @@ def validate(cfg: DictConfig) -> Experiment:
             f"it is a demonstration for env={groups['algo'].demonstration}, not env={groups['env'].name}: "
             "use that env, or algo.policy=linear",
         )
-    require(cfg.seed >= 0, "seed", cfg.seed, "seed >= 0")
-    require(
-        cfg.optimized_metric in OPTIMIZED_METRICS,
-        "optimized_metric",
-        cfg.optimized_metric,
-        f"one of {OPTIMIZED_METRICS}",
-    )
     require(cfg.seeds_per_job >= 1, "seeds_per_job", cfg.seeds_per_job, "seeds_per_job >= 1")
     return Experiment(
         seed=int(cfg.seed), optimized_metric=cfg.optimized_metric, seeds_per_job=int(cfg.seeds_per_job), **groups

@@ -54,12 +54,20 @@ def objective(summary: dict, experiment: Experiment) -> float:
     return float(summary["final_eval_return"])
 
 
+def flat_group(group: str, node: DictConfig) -> dict:
+    """``group/key`` entries of one config group, with values TensorBoard accepts."""
+    container = OmegaConf.to_container(node)
+    return {
+        f"{group}/{key}": value if isinstance(value, (int, float, str, bool)) else str(value)
+        for key, value in container.items()
+    }
+
+
 def flat_hparams(cfg: DictConfig) -> dict:
     """``algo/gamma``-style hyperparameters with values TensorBoard accepts."""
     hparams = {"seed": int(cfg.seed)}
     for group in ("algo", "env", "trainer"):
-        for key, value in OmegaConf.to_container(cfg[group]).items():
-            hparams[f"{group}/{key}"] = value if isinstance(value, (int, float, str, bool)) else str(value)
+        hparams.update(flat_group(group, cfg[group]))
     return hparams
 
 
@@ -68,13 +76,24 @@ def run_identity(cfg: DictConfig) -> dict:
     return {key: value for key, value in flat_hparams(cfg).items() if not key.startswith("trainer/")}
 
 
-def check_same_run(stored: dict, current: dict, run_dir: Path) -> None:
+def schema_defaults(experiment: Experiment) -> dict:
+    """The identity entries of the algo and env schemas' own defaults."""
+    defaults = {}
+    for group in ("algo", "env"):
+        defaults.update(flat_group(group, OmegaConf.structured(type(getattr(experiment, group)))))
+    return defaults
+
+
+def check_same_run(stored: dict, current: dict, run_dir: Path, defaults: dict) -> None:
+    """Refuse to resume with other settings. A key the checkpoint lacks (added to the schema after
+    the checkpoint was written) counts as its schema default: the old run ran without it."""
     for key, value in current.items():
-        if stored.get(key) != value:
+        started_with = stored[key] if key in stored else defaults.get(key)
+        if started_with != value:
             raise ConfigError(
                 key.replace("/", "."),
                 value,
-                f"{run_dir} was started with {stored.get(key)!r}; resume with that value or choose a new hydra.run.dir",
+                f"{run_dir} was started with {started_with!r}; resume with that value or choose a new hydra.run.dir",
             )
 
 
@@ -109,7 +128,7 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
 
     identity = run_identity(cfg)
     if (run_dir / CHECKPOINT_FILE).exists():
-        check_same_run(checkpoint_identity(run_dir / CHECKPOINT_FILE), identity, run_dir)
+        check_same_run(checkpoint_identity(run_dir / CHECKPOINT_FILE), identity, run_dir, schema_defaults(experiment))
     torch.set_num_threads(experiment.trainer.torch_threads)
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)

@@ -151,3 +151,21 @@ def test_resuming_with_other_settings_is_refused(tmp_path):
     # a larger budget is not a different run
     longer = [o for o in SHORT_RUN if not o.startswith("trainer.max_episodes")] + ["trainer.max_episodes=45"]
     assert train(run_dir, *longer).returncode == 0
+
+
+def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
+    """A checkpoint written before ``env.train_start_spread`` existed lacks it in its identity."""
+    run_dir = tmp_path / "run"
+    interrupt_after(run_dir, 1, signal.SIGKILL)
+    checkpoint = torch.load(run_dir / "checkpoint.pt", weights_only=False)
+    del checkpoint["identity"]["env/train_start_spread"]
+    torch.save(checkpoint, run_dir / "checkpoint.pt")
+
+    other_value = train(run_dir, *SHORT_RUN, "env.train_start_spread=[1,1,1,1]", check=False)
+    assert other_value.returncode == 2
+    assert other_value.stderr.strip().splitlines()[-1] == (
+        f"error: env.train_start_spread='[1.0, 1.0, 1.0, 1.0]' is not allowed; {run_dir} was started with '[]'; "
+        "resume with that value or choose a new hydra.run.dir"
+    )
+    assert train(run_dir, *SHORT_RUN).returncode == 0
+    assert read_summary(run_dir)["total_episodes"] == 40
