@@ -9,7 +9,10 @@ state s, feature j is::
 
 ``width_i`` defaults to the spacing of the centres in dimension i (the whole range for one
 centre). With ``normalised`` the features are divided by their sum (a smooth interpolation that
-never vanishes far from the grid); with ``constant`` a feature that is always 1 is appended.
+never vanishes far from the grid); with ``constant`` a feature that is always 1 is appended; with
+``linear`` the state itself, scaled to [-1, 1] over the grid's range, (2 s_i - low_i - high_i) /
+(high_i - low_i), is appended too: a linear function of the state, which the local Gaussians of
+a coarse grid can represent only roughly.
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ class RBFConfig:
     widths: list[float] = field(default_factory=list)
     normalised: bool = True
     constant: bool = False
+    linear: bool = False
 
     def __post_init__(self):
         check_grid(self.centres, self.low, self.high, self.widths)
@@ -60,7 +64,9 @@ def check_grid(centres, low, high, widths) -> None:
 class RBFFeatures:
     """phi(s) for one state of shape (d,) or a batch of shape (n, d); see the module docstring."""
 
-    def __init__(self, centres, low, high, widths=(), normalised: bool = True, constant: bool = False):
+    def __init__(
+        self, centres, low, high, widths=(), normalised: bool = True, constant: bool = False, linear: bool = False
+    ):
         check_grid(centres, low, high, widths)
         low, high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
         axes = [
@@ -70,8 +76,9 @@ class RBFFeatures:
         self.centres = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(axes))
         spacing = [(hi - lo) / max(n - 1, 1) for lo, hi, n in zip(low, high, centres, strict=True)]
         self.widths = np.asarray(widths if len(widths) else spacing, dtype=np.float64)
-        self.normalised, self.constant = normalised, constant
-        self.size = len(self.centres) + int(constant)
+        self.middle, self.half_range = (low + high) / 2, (high - low) / 2
+        self.normalised, self.constant, self.linear = normalised, constant, linear
+        self.size = len(self.centres) + int(constant) + len(axes) * int(linear)
 
     @classmethod
     def from_config(cls, config: RBFConfig, obs_dim: int) -> RBFFeatures:
@@ -82,7 +89,9 @@ class RBFFeatures:
             list(config.centres),
             f"one centre count per observation dimension ({obs_dim})",
         )
-        return cls(config.centres, config.low, config.high, config.widths, config.normalised, config.constant)
+        return cls(
+            config.centres, config.low, config.high, config.widths, config.normalised, config.constant, config.linear
+        )
 
     def __call__(self, states: np.ndarray) -> np.ndarray:
         states = np.asarray(states, dtype=np.float64)
@@ -95,4 +104,6 @@ class RBFFeatures:
             phi = np.exp(log_phi)
         if self.constant:
             phi = np.concatenate([phi, np.ones(phi.shape[:-1] + (1,))], axis=-1)
+        if self.linear:
+            phi = np.concatenate([phi, (states - self.middle) / self.half_range], axis=-1)
         return phi

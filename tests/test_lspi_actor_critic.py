@@ -25,6 +25,8 @@ def test_rbf_features_have_one_column_per_centre_and_peak_at_their_centre():
     assert unnormalised(np.array([1.0, 0.0]))[0] == pytest.approx(np.exp(-1.0))  # 1 width away in x, 1 in y
     phi = rbf(np.array([[0.3, 0.2], [50.0, -50.0]]))
     assert np.allclose(phi[:, :6].sum(axis=1), 1.0) and np.all(phi[:, 6] == 1.0)  # normalised even far away
+    linear = RBFFeatures(centres=[2, 3], low=[0.0, -1.0], high=[1.0, 3.0], constant=True, linear=True)
+    assert linear.size == 9 and linear(np.array([0.75, -1.0]))[7:].tolist() == [0.5, -1.0]  # [-1, 1] over the range
 
 
 @pytest.mark.parametrize(

@@ -17,3 +17,4 @@ high: [2.4, 0.21, 2.0, 3.0]
 widths: []              # per-dimension widths; empty: the spacing of the centres
 normalised: true        # divide the features by their sum
 constant: false         # append a feature that is always 1
+linear: false           # append the state, scaled to [-1, 1] over [low, high]

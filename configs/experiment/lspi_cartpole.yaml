@@ -11,9 +11,11 @@ env:
   train_start_spread: [2.0, 0.2, 1.0, 1.0]  # random episodes near the start say little about x
 
 algo:
+  gamma: 0.96       # 18/20 seeds at 0.95; at 0.97 policy iteration no longer settles in 20 iterations
   n_random_episodes: 1000
-  normalised: false  # 3^4 Gaussians and a constant per action, as Lagoudakis & Parr's pendulum
+  normalised: false  # 3^4 Gaussians and a constant per action, as Lagoudakis & Parr's pendulum ...
   constant: true
+  linear: true       # ... and the scaled state: Q(s, +10) - Q(s, -10) gets a linear part, as a linear controller
   low: [-2.4, -0.21, -1.0, -2.0]   # the centres span the velocities the batch holds
   high: [2.4, 0.21, 1.0, 2.0]
 

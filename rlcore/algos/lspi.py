@@ -1,9 +1,10 @@
 """Least-squares policy iteration (Lagoudakis & Parr 2003) with Gaussian RBF features.
 
 Seed 002, "Bellman residual" and "LSPI" (p.67-70). Q(s, a) = w^T phi(s, a), where phi(s, a) is
-the RBF vector of s (:mod:`rlcore.features`) in the block of action a and zeros elsewhere. The
-first ``n_random_episodes`` training episodes act uniformly at random; the first ``update()``
-after them runs policy iteration on that fixed batch of transitions (s, a, r, s')::
+the RBF vector of s (:mod:`rlcore.features`; with ``constant`` and ``linear`` also a 1 and the
+scaled state) in the block of action a and zeros elsewhere. The first ``n_random_episodes``
+training episodes act uniformly at random; the first ``update()`` after them runs policy
+iteration on that fixed batch of transitions (s, a, r, s')::
 
     w = 0;  pi(s) = argmax_a w^T phi(s, a)
     repeat at most max_iterations times:
