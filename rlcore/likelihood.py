@@ -5,8 +5,19 @@ The policy is a ~ N(f(s; theta), diag(var(s))) with a learnable sigma per action
   * ``sde`` (state-dependent exploration, Rueckstiess et al. 2008): a = f(s; theta) + Theta_e^T s with
     Theta_e ~ N(0, sigma^2) per episode, so that at each step a ~ N(f(s; theta), sigma^2 |s|^2).
 
-For an episode, its *score vector* psi = sum_t grad log pi(a_t | s_t) (seed 000 p.22-23), taken
-with respect to theta and to log sigma, is what REINFORCE and eNAC build their estimates from.
+For an episode, its *score vector* psi = grad log p(episode), taken with respect to theta and to
+log sigma, is what REINFORCE and eNAC build their estimates from. With noise drawn at every step
+(``gaussian``) it is psi = sum_t grad log pi(a_t | s_t) (seed 000 p.22-23).
+
+SDE's noise is drawn once per episode, so the steps' noises are not independent. For a linear
+policy a = W s + b the episode depends on W and Theta_e only through W' = W + Theta_e^T ~ N(W, sigma^2)
+(Rueckstiess et al. 2010: SDE on a linear controller explores in parameter space), and the exact
+score is that of this draw::
+
+    psi_W = Theta_e^T / sigma^2,   psi_b = 0 (b is not explored),   psi_log sigma = sum_i (Theta_e,i^2 / sigma^2 - 1)
+
+For an MLP policy no such density exists; its SDE score is the per-step form of Rueckstiess et
+al. (2008), a_t ~ N(f(s_t; theta), sigma^2 |s_t|^2) summed over the steps as if they were independent.
 """
 
 from __future__ import annotations
@@ -55,10 +66,24 @@ def step_variances(observations: torch.Tensor, sigma: torch.Tensor, exploration:
     return variance.clamp_min(1e-12)
 
 
+def linear_sde_score_vectors(log_sigma: np.ndarray, episodes: list[Episode]) -> np.ndarray:
+    """psi_n = grad_[W, b, log sigma] log N(W + Theta_e^T; W, sigma^2), one row per episode."""
+    sigma = np.exp(log_sigma)
+    rows = []
+    for episode in episodes:
+        weight_noise = episode.exploration_matrix.T  # (action_dim, obs_dim), as W
+        score_weight = weight_noise / sigma[:, None] ** 2
+        score_log_sigma = (score_weight * weight_noise - 1).sum(axis=1)
+        rows.append(np.concatenate([score_weight.reshape(-1), np.zeros(len(sigma)), score_log_sigma]))
+    return np.asarray(rows)
+
+
 def score_vectors(
     layout: PolicyLayout, theta: np.ndarray, log_sigma: np.ndarray, episodes: list[Episode], exploration: str
 ) -> np.ndarray:
-    """psi_n = sum_t grad_[theta, log sigma] log pi(a_t | s_t), one row per episode."""
+    """psi_n = grad_[theta, log sigma] log p(episode n), one row per episode (see the module docstring)."""
+    if exploration == "sde" and isinstance(layout, PolicyLayout) and not layout.hidden:
+        return linear_sde_score_vectors(log_sigma, episodes)
     module = policy_module(layout).double()
     nn.utils.vector_to_parameters(torch.as_tensor(theta, dtype=torch.float64), module.parameters())
     log_sigma_tensor = torch.as_tensor(log_sigma, dtype=torch.float64).requires_grad_(True)

@@ -79,7 +79,7 @@ class Exploration:
 
 @dataclass
 class Episode:
-    """One rolled-out episode; observations and actions only when recorded."""
+    """One rolled-out episode; observations, actions (and SDE's Theta_e) only when recorded."""
 
     episode_return: float
     length: int
@@ -87,6 +87,7 @@ class Episode:
     observations: np.ndarray | None = None
     actions: np.ndarray | None = None
     rewards: np.ndarray | None = None
+    exploration_matrix: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -133,6 +134,8 @@ def run_episode(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episod
         episode.observations = np.asarray(observations)
         episode.actions = np.asarray(actions)
         episode.rewards = np.asarray(rewards)
+        if exploration is not None and exploration.kind == "sde":
+            episode.exploration_matrix = exploration_matrix
     return episode
 
 

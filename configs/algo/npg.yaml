@@ -8,8 +8,8 @@ hidden: [16]            # hidden widths of the mlp policy (tanh)
 basis_functions: 31          # Gaussian basis functions per joint of the dmp policy
 demonstration: ball_in_cup   # the trajectory the dmp policy's weights are fitted to (imitation)
 population: 10          # episodes of the stochastic policy per gradient estimate
-exploration: gaussian   # gaussian (noise on every action) | sde (state-dependent, redrawn per episode)
-sigma0: 0.3             # initial exploration std, in action units
+exploration: sde        # sde (state-dependent, redrawn per episode) | gaussian (noise on every action)
+sigma0: 1.0             # initial exploration std: of each entry of Theta_e (sde), in action units (gaussian)
 step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
 learn_sigma: true       # adapt sigma along the gradient too
 estimator: fisher       # regression (eNAC) | fisher (Kakade's NPG)

@@ -11,6 +11,14 @@ From N episodes of the Gaussian policy, with psi_n = sum_t grad log pi(a_t | s_t
   F = 1/N sum_n psi_n psi_n^T and g the REINFORCE gradient with the optimal baseline.
 
 Both ascend along the normalised w: [theta, log sigma] += step_size * w / |w|.
+
+Both explore by default with state-dependent exploration (``exploration=sde``, Rueckstiess et al.
+2008): Theta_e drawn once per episode, with the episode's exact score (rlcore/likelihood.py). For
+the linear policy its Fisher matrix w.r.t. W is I / sigma^2 whatever the states, so w follows the
+gains that raise the return most per unit of exploration noise. With noise at every step
+(``gaussian``) the Fisher matrix sum_t s_t s_t^T / sigma^2 of the cart-pole's short first
+episodes is ill-conditioned, and w points to the angle gain and to negative velocity gains
+(benchmarks/natural_gradient_diagnosis.md): on the balance task eNAC and NPG then fail.
 """
 
 from __future__ import annotations
@@ -42,6 +50,8 @@ def fisher_natural_gradient(psi: np.ndarray, returns: np.ndarray, regularization
 class ENACConfig(LikelihoodRatioConfig):
     name: str = "enac"
     estimator: str = "regression"
+    exploration: str = "sde"
+    sigma0: float = 1.0
 
     def __post_init__(self):
         super().__post_init__()
