@@ -65,7 +65,7 @@ def test_batched_and_sequential_rollouts_give_identical_episodes():
 
 @pytest.mark.parametrize(
     "algo,seed,budget",
-    [("cmaes", 0, 200), ("pgpe", 1, 300), ("fd", 2, 800), ("reinforce", 0, 800)],
+    [("cmaes", 0, 200), ("pgpe", 1, 300), ("fd", 2, 800), ("reinforce", 0, 800), ("enac", 0, 400), ("npg", 0, 400)],
 )
 def test_policy_search_balances_the_pole_with_a_linear_policy(run_dir, algo, seed, budget):
     train(run_dir, f"algo={algo}", f"seed={seed}", f"trainer.max_episodes={budget}")
@@ -113,6 +113,29 @@ def test_likelihood_ratio_updates_ascend_j(estimator):
     returns = np.array([-((e.actions[:, 0] - 2 * e.observations[:, 0]) ** 2).sum() for e in episodes])
     direction = gradient(score_vectors(layout, theta, np.log([sigma]), episodes, "gaussian"), returns)
     assert direction[0] > 0 and abs(direction[1]) < direction[0]  # towards theta = 2; the bias b stays put
+
+
+def test_sde_score_of_a_linear_policy_is_that_of_its_weight_draw():
+    """a = (W + Theta_e^T) s + b: the episode's score is grad log N(W + Theta_e^T; W, sigma^2)."""
+    from rlcore.likelihood import score_vectors
+
+    layout = PolicyLayout(obs_dim=4, action_dim=1)
+    theta, sigma = np.array([0.1, 3.0, 0.2, 0.6, 0.05]), 0.5
+    rollouts = Rollouts("rlcore/CartPole-v0", {}, layout, workers=1)
+    tasks = [
+        RolloutTask(theta=theta, exploration=Exploration("sde", (sigma,), seed=k), record=True, env_seed=k)
+        for k in range(2)
+    ]
+    episodes = rollouts.run(tasks)
+    rollouts.close()
+    psi = score_vectors(layout, theta, np.log([sigma]), episodes, "sde")
+    for episode, row in zip(episodes, psi, strict=True):
+        # the weight draw that explains the episode's actions, recovered from its states
+        noise = episode.actions[:, 0] - episode.observations @ theta[:4] - theta[4]
+        weight_draw, *_ = np.linalg.lstsq(episode.observations, noise, rcond=None)
+        np.testing.assert_allclose(row[:4], weight_draw / sigma**2, rtol=1e-6)
+        assert row[4] == 0  # the bias is not explored
+        assert row[5] == pytest.approx((weight_draw**2 / sigma**2 - 1).sum())
 
 
 def test_sde_noise_is_fixed_within_an_episode_and_scales_with_the_state():
