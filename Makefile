@@ -37,7 +37,7 @@ bench: $(STAMP)
 		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 --seeds 20 || exit 1; \
 	done
 	for algo in enac npg; do \
-		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 --seeds 10 || exit 1; \
+		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 trainer.rollout_workers=1 --seeds 20 || exit 1; \
 	done
 	$(PYTHON) scripts/bench_gridworld.py --seeds 10 --episodes 3000
 	$(PYTHON) scripts/bench_learning.py experiment=qlearning_cartpole trainer.max_episodes=3000 --seeds 20
