@@ -1,6 +1,7 @@
 """Episodic Natural Actor-Critic (Peters & Schaal 2008) and Kakade's natural policy gradient (2001).
 
-From N episodes of the Gaussian policy, with psi_n = sum_t grad log pi(a_t | s_t) and returns R_n:
+From N episodes of the stochastic policy, with the score vectors psi_n = grad log p(episode n)
+(sum_t grad log pi(a_t | s_t) for noise drawn at every step; rlcore/likelihood.py) and returns R_n:
 
 * ``estimator=regression`` (eNAC): regress the returns on the score vectors and a constant::
 
@@ -13,9 +14,10 @@ From N episodes of the Gaussian policy, with psi_n = sum_t grad log pi(a_t | s_t
 Both ascend along the normalised w: [theta, log sigma] += step_size * w / |w|.
 
 Both explore by default with state-dependent exploration (``exploration=sde``, Rueckstiess et al.
-2008): Theta_e drawn once per episode, with the episode's exact score (rlcore/likelihood.py). For
-the linear policy its Fisher matrix w.r.t. W is I / sigma^2 whatever the states, so w follows the
-gains that raise the return most per unit of exploration noise. With noise at every step
+2008): Theta_e drawn once per episode, with the episode's exact score. For the linear policy its
+Fisher matrix w.r.t. W is I / sigma^2 whatever the states (the episode's weights W + Theta_e^T
+are a draw from N(W, sigma^2)), so w follows the gains that raise the return most per unit of
+exploration noise. With noise at every step
 (``gaussian``) the Fisher matrix sum_t s_t s_t^T / sigma^2 of the cart-pole's short first
 episodes is ill-conditioned, and w points to the angle gain and to negative velocity gains
 (benchmarks/natural_gradient_diagnosis.md): on the balance task eNAC and NPG then fail.
