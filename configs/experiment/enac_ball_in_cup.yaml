@@ -9,7 +9,7 @@ defaults:
 
 algo:
   policy: dmp
-  exploration: gaussian  # the DMP's actions are accelerations; SDE's Theta_e^T s would act on the observation
+  exploration: gaussian  # noise on the accelerations at every step (eNAC's default SDE needs a state-feedback policy)
   sigma0: 10.0         # rad/s^2 of acceleration noise (30 with steps of 1000 was slower)
   step_size: 300.0     # in DMP weight units
   learn_sigma: false   # one normalised step for weights ~1000 and log sigma ~2 would swamp sigma
