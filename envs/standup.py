@@ -40,7 +40,7 @@ MODEL_PATH = Path(__file__).parent / "assets" / "standup.xml"
 
 # The sitting posture (rad): heel and hip on the floor, knee bent, trunk leaning forward 0.1 rad.
 SITTING_PITCH, SITTING_KNEE, SITTING_HIP = -0.844, -2.0, 2.944
-START_NOISE = 0.05  # uniform noise (rad) on the hip and knee angles at reset
+START_NOISE = 0.02  # uniform noise (rad) on the hip and knee angles at reset
 FALL_HEIGHT = 0.25  # Y / L below this: fallen
 STANDING_HEIGHT = 0.9  # Y / L at least this: standing
 STANDING_STEPS_FOR_SUCCESS = 150  # 3 s at 50 Hz

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import gymnasium as gym
 import mujoco
 import numpy as np
@@ -9,7 +11,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import envs  # noqa: F401
-from envs.standup import FALL_HEIGHT, STANDING_HEIGHT
+from envs.standup import STANDING_HEIGHT
 
 
 def make(**kwargs) -> gym.Env:
@@ -52,13 +54,13 @@ def run(env: gym.Env, policy, steps: int) -> tuple[int, bool, dict]:
     return steps, False, info
 
 
-def test_the_leg_falls_without_torque():
+def test_the_leg_folds_up_without_torque():
     env = make()
     env.reset(seed=0)
     env.unwrapped.set_posture(0.0, -0.05, 0.05)  # nearly upright, motors off
-    steps, terminated, info = run(env, lambda obs: np.zeros(2, np.float32), 250)
-    assert terminated and not info["is_success"] and steps < 100  # folds up within 2 s
-    assert env.unwrapped.head_height() < FALL_HEIGHT
+    steps, terminated, info = run(env, lambda obs: np.zeros(2, np.float32), 100)
+    assert not info["is_success"]  # folds up within 2 s: into a crouch on the foot, or onto the floor
+    assert env.unwrapped.head_height() < 0.5
 
 
 def servo(target):
@@ -95,18 +97,59 @@ def test_a_slow_stand_up_from_sitting_fails(seconds):
     assert terminated or env.unwrapped.head_height() < STANDING_HEIGHT
 
 
+def test_no_posture_with_the_hip_on_the_floor_has_the_centre_of_mass_over_the_foot():
+    """No quasi-static way up: sitting (hip and foot on the floor), the centre of mass is behind the heel."""
+    env = make().unwrapped
+    env.reset(seed=0)
+    foot, trunk = env.model.geom("foot").id, env.model.body("trunk").id
+    half_length, offset = env.model.geom_size[foot][0], env.model.geom_pos[foot][0]
+    closest, sitting_postures = -np.inf, 0
+    for pitch, knee, hip in itertools.product(
+        np.linspace(-1.6, 0.0, 33), np.linspace(-2.6, 0, 27), np.linspace(-0.5, 3.0, 29)
+    ):
+        env.set_posture(pitch, knee, hip)
+        if env.data.xpos[trunk][2] > 0.035 or env._lowest_point(foot) > 1e-3:
+            continue  # the hip (3 cm from the floor at most, within a trunk radius and a bit) or the foot off the floor
+        sitting_postures += 1
+        rotation, centre = env.data.geom_xmat[foot].reshape(3, 3), env.data.geom_xpos[foot]
+        heel = centre[0] - half_length * rotation[0, 0] - 0.01 * abs(rotation[0, 2])
+        closest = max(closest, env.data.subtree_com[env._shank][0] - heel)
+    assert offset == pytest.approx(0.02) and half_length == pytest.approx(0.14)  # heel 12 cm, toe 16 cm from the ankle
+    assert sitting_postures > 100
+    assert closest < -0.03  # the centre of mass at least 3 cm behind the heel
+
+
+def ramped_servo_sequence(env: gym.Env, sequence, steps: int = 8, ramp: int = 4) -> tuple[int, bool, dict]:
+    """Each target held for ``steps`` steps, the servo's reference moving to it in ``ramp`` steps."""
+    obs = env.unwrapped._observation()
+    steps_done, terminated, info = 0, False, {}
+    for target in sequence:
+        start = obs[1:3].copy()
+        for k in range(1, steps + 1):
+            reference = start + min(1.0, k / ramp) * (np.asarray(target) - start)
+            obs, _, terminated, truncated, info = env.step(servo(reference)(obs))
+            steps_done += 1
+            if terminated or truncated:
+                return steps_done, terminated, info
+    return steps_done, terminated, info
+
+
 def test_a_swing_of_the_legs_stands_up():
-    """With momentum it can: a sequence of servo targets found by search stands up for 3 s."""
+    """With momentum it can: kick the knee straight, fold into a crouch on the foot, rise (found by search)."""
     env = make()
     env.reset(seed=0)
-    sequence = [(3.0, 0.0), (3.0, -2.6), (2.0, 0.0), (1.0, 0.0)]
-    steps_done, info, terminated = 0, {}, False
-    for target in sequence:
-        steps, terminated, info = run(env, servo(target), 8)
-        steps_done += steps
-        assert not terminated
-    steps, terminated, info = run(env, servo((0.0, 0.0)), 250 - steps_done)
-    assert not terminated and info["is_success"]
+    swing = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
+    steps, terminated, info = ramped_servo_sequence(env, swing + [(0.0, 0.0)] * 40)
+    assert steps == 250 and not terminated and info["is_success"]
+
+
+def test_the_swing_without_the_kick_stays_down():
+    """The same sequence without the kick has no momentum: it does not stand up."""
+    env = make()
+    env.reset(seed=0)
+    no_kick = [(3.0, -2.6), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
+    _, _, info = ramped_servo_sequence(env, no_kick + [(0.0, 0.0)] * 40)
+    assert not info["is_success"]
 
 
 def test_same_seed_same_episode():

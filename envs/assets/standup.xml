@@ -1,7 +1,8 @@
 <!--
   Stand-up leg after Morimoto & Doya (2001): a planar robot of three links and two joints,
   SI units (metres, kilograms, seconds, newton-metres).
-    foot/shank  0.25 m shank on a rigid 0.24 m foot (no ankle joint), 0.8 kg together
+    foot/shank  0.25 m shank on a rigid 0.28 m foot (no ankle joint; heel 12 cm behind the ankle,
+                toe 16 cm ahead), 0.8 kg together
     thigh       0.25 m, 0.8 kg, on the knee joint (flexion is negative: the thigh folds back)
     trunk       0.35 m to the top of the head, 1.6 kg, on the hip joint (flexion is positive;
                 it folds down to 3.0 rad, onto the thigh)
@@ -38,13 +39,14 @@
     <camera name="side" pos="0 -2.2 0.45" xyaxes="1 0 0 0 0 1" mode="fixed"/>
     <!-- the floor: the only thing the links collide with -->
     <geom name="floor" type="plane" pos="0 0 0" size="3 1 .1" material="grid" contype="1" conaffinity="1"/>
-    <!-- foot/shank: the ankle is 2 cm above the sole; heel and toe 12 cm behind and ahead of it -->
+    <!-- foot/shank: the ankle is 2 cm above the sole; the heel 12 cm behind it, the toe 16 cm ahead;
+         the shank's capsule ends 5 mm above the sole, so that the robot stands on its flat foot -->
     <body name="shank" pos="0 0 0.02">
       <joint name="rootx" type="slide" axis="1 0 0" damping="0" armature="0"/>
       <joint name="rootz" type="slide" axis="0 0 1" damping="0" armature="0"/>
       <joint name="pitch" type="hinge" axis="0 1 0" damping="0" armature="0"/>
-      <geom name="foot" type="box" pos="0 0 -0.01" size="0.12 0.05 0.01" mass="0.2" material="shank"/>
-      <geom name="shank" type="capsule" fromto="0 0 0  0 0 0.25" size="0.025" mass="0.6" material="shank"/>
+      <geom name="foot" type="box" pos="0.02 0 -0.01" size="0.14 0.05 0.01" mass="0.2" material="shank"/>
+      <geom name="shank" type="capsule" fromto="0 0 0.01  0 0 0.25" size="0.025" mass="0.6" material="shank"/>
       <!-- thigh: 0.25 m from knee to hip -->
       <body name="thigh" pos="0 0 0.25">
         <joint name="knee" type="hinge" axis="0 1 0" range="-2.6 0"/>

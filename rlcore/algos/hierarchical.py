@@ -5,29 +5,40 @@ Seed 002 p.63-66. The task is split in two levels:
 
 * **Upper level** -- Q-learning over a coarse box discretization of the posture (``bins``,
   ``low``, ``high`` over the observation; :mod:`rlcore.discretizer`). Its actions are sub-goals:
-  target postures of the joints, the grid ``subgoal_grid`` (one list of angles per joint of
-  ``joints``). Every ``subgoal_steps`` env steps (or at a fall) the sub-goal g taken in the box s
-  ends in the box s' and earns the upper reward R, and::
+  postures (theta_m, q) as Morimoto & Doya's are: the centre of mass over the foot (theta_m = 0,
+  the observation's ``balance_index``) with the joints q at a point of the grid ``subgoal_grid``
+  (one list of angles per joint of ``joints``). Every ``subgoal_steps`` env steps (or at a fall)
+  the sub-goal g taken in the box s ends in the box s' and earns the upper reward R, and::
 
       Q(s, g) <- Q(s, g) + alpha * [ R + gamma_upper * max_g' Q(s', g') - Q(s, g) ]   (R alone at a fall)
 
-  where R = 1 if the robot is at the final goal (head height Y / L >= ``goal_height``; the env's
-  reward is Y / L), R = ``subgoal_reward`` * Y / L (< 0.5) if it reached the sub-goal (every joint
-  within ``subgoal_tolerance``), and 0 otherwise. Sub-goals are picked epsilon-greedily.
+  where R = 1 if the robot is at the final goal, the upright posture (theta_m = 0, q =
+  ``goal_posture``, within the same tolerances), R = ``subgoal_reward`` * Y / L (< 0.5; the env's
+  reward is Y / L) if it reached the sub-goal (every joint
+  within ``subgoal_tolerance`` and |theta_m| <= ``balance_tolerance``), and 0 otherwise: sitting,
+  the centre of mass behind the foot, earns nothing, a crouch on the foot earns. Sub-goals are
+  picked epsilon-greedily, except at the final goal: there the upper level picks the goal posture
+  itself, and its servo holds the robot upright (whether it stays up is the env's to judge; Q
+  learns it from the rewards that follow). At the start of an episode the previous training episode's sub-goal
+  transitions are replayed ``replay_sweeps`` times, last to first (Lin's backward replay, 1992),
+  so that a reward found deep in the sequence reaches the sitting start within one episode.
 
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
-  achieves it, r_g = exp(-|q - g|^2 / (2 * subgoal_tolerance^2)) in (0, 1]::
+  achieves it, r_g = exp(-|q - g|^2 / (2 * subgoal_tolerance^2) - theta_m^2 / (2 * balance_tolerance^2))
+  in (0, 1]::
 
       delta    = r_g + gamma * V_g(s') - V_g(s)          (V_g(s') = 0 at a fall)
       w_g     += alpha_critic * delta * phi(s)
       theta_g += alpha_actor * delta * (u - mu_g(s)) / sigma^2 * phi(s)
 
   The actor is u ~ N(mu_g(s), sigma^2) clipped to [-1, 1] with
-  mu_g(s) = clip(servo_gain * (g - q) - servo_damping * q_dot + theta_g^T phi(s), -1, 1): the
+  mu_g(s) = clip(servo_gain * (q_ref - q) - servo_damping * q_dot + theta_g^T phi(s), -1, 1): the
   learned term theta_g^T phi(s) shapes a saturating servo towards the sub-goal (Morimoto & Doya's
-  actor is a truncated sigmoid of theta^T phi; the servo here is its starting point). Greedy
-  actions are mu_g(s).
+  actor is a truncated sigmoid of theta^T phi; the servo here is its starting point). The servo's
+  reference q_ref moves in a straight line from the posture q_0 at the sub-goal's start to g in
+  ``servo_ramp_steps`` steps, q_ref = q_0 + min(1, k / servo_ramp_steps) (g - q_0) at its k-th
+  step (1 step: g at once). Greedy actions are mu_g(s).
 
 The trainer announces every episode (``start_episode``), so that the first sub-goal is chosen at
 the first step. ``update()`` reports ``q_loss`` (upper) and ``td_error`` (lower), mean squared
@@ -51,19 +62,22 @@ from rlcore.features import RBFFeatures, check_grid
 class HierarchicalConfig:
     name: str = "hierarchical"
     # upper level: Q-learning over boxes of the observation; its actions are sub-goal postures
-    bins: list[int] = field(default_factory=lambda: [1, 4, 4, 1, 1, 1, 4])
-    low: list[float] = field(default_factory=lambda: [-1.0, 0.0, -2.6, -5.0, -10.0, -10.0, -1.2])
-    high: list[float] = field(default_factory=lambda: [1.0, 3.0, 0.0, 5.0, 10.0, 10.0, 1.2])
+    bins: list[int] = field(default_factory=lambda: [1, 4, 4, 2, 1, 1, 4])
+    low: list[float] = field(default_factory=lambda: [-1.0, 0.0, -2.6, -1.0, -10.0, -10.0, -1.2])
+    high: list[float] = field(default_factory=lambda: [1.0, 3.0, 0.0, 3.0, 10.0, 10.0, 1.2])
     joints: list[int] = field(default_factory=lambda: [1, 2])
     joint_velocities: list[int] = field(default_factory=lambda: [4, 5])
-    subgoal_grid: list[list[float]] = field(default_factory=lambda: [[0.0, 1.0, 2.0, 3.0], [0.0, -0.9, -1.8, -2.6]])
+    subgoal_grid: list[list[float]] = field(default_factory=lambda: [[0.0, 1.6, 3.0], [0.0, -0.5, -1.6, -2.6]])
     subgoal_steps: int = 8
     subgoal_tolerance: float = 0.3
+    balance_index: int = 6
+    balance_tolerance: float = 0.5
     subgoal_reward: float = 0.4
-    goal_height: float = 0.9
-    upper_gamma: float = 0.9
-    upper_learning_rate: float = 0.2
-    epsilon: float = 0.1
+    goal_posture: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    upper_gamma: float = 0.98
+    upper_learning_rate: float = 0.3
+    replay_sweeps: int = 1
+    epsilon: float = 0.0
     initial_q: float = 1.0
     # lower level: one actor-critic per sub-goal on a Gaussian RBF grid (rlcore/features.py)
     centres: list[int] = field(default_factory=lambda: [3, 3, 3, 1, 1, 1, 3])
@@ -73,10 +87,11 @@ class HierarchicalConfig:
     normalised: bool = True
     gamma: float = 0.95
     critic_learning_rate: float = 0.1
-    actor_learning_rate: float = 0.01
-    sigma: float = 0.2
+    actor_learning_rate: float = 0.001
+    sigma: float = 0.02
     servo_gain: float = 10.0
     servo_damping: float = 0.3
+    servo_ramp_steps: int = 4
 
     def __post_init__(self):
         check_grid(self.centres, self.rbf_low, self.rbf_high, self.widths)
@@ -106,10 +121,17 @@ class HierarchicalConfig:
             f"one non-empty list of angles per joint ({len(self.joints)})",
         )
         require(self.subgoal_steps >= 1, "subgoal_steps", self.subgoal_steps, "subgoal_steps >= 1")
-        for key in ("subgoal_tolerance", "critic_learning_rate", "actor_learning_rate", "sigma"):
+        require(self.servo_ramp_steps >= 1, "servo_ramp_steps", self.servo_ramp_steps, "servo_ramp_steps >= 1")
+        for key in ("subgoal_tolerance", "balance_tolerance", "critic_learning_rate", "actor_learning_rate", "sigma"):
             require(getattr(self, key) > 0, key, getattr(self, key), f"{key} > 0")
         require(0 <= self.subgoal_reward < 0.5, "subgoal_reward", self.subgoal_reward, "0 <= subgoal_reward < 0.5")
-        require(0 < self.goal_height <= 1, "goal_height", self.goal_height, "0 < goal_height <= 1")
+        require(
+            len(self.goal_posture) == len(self.joints)
+            and all(angle in angles for angle, angles in zip(self.goal_posture, self.subgoal_grid, strict=False)),
+            "goal_posture",
+            list(self.goal_posture),
+            "one angle per joint, each in its list of subgoal_grid (the goal is a sub-goal)",
+        )
         require(
             0 < self.upper_learning_rate <= 1,
             "upper_learning_rate",
@@ -117,6 +139,7 @@ class HierarchicalConfig:
             "0 < upper_learning_rate <= 1",
         )
         require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
+        require(self.replay_sweeps >= 0, "replay_sweeps", self.replay_sweeps, "replay_sweeps >= 0")
         for key in ("servo_gain", "servo_damping"):
             require(getattr(self, key) >= 0, key, getattr(self, key), f"{key} >= 0")
 
@@ -148,6 +171,12 @@ class Hierarchical:
                 all(0 <= i < obs_dim for i in indices), f"algo.{key}", indices, f"observation indices in [0, {obs_dim})"
             )
         require(
+            0 <= config.balance_index < obs_dim,
+            "algo.balance_index",
+            config.balance_index,
+            f"the observation index of theta_m, in [0, {obs_dim})",
+        )
+        require(
             len(config.joints) == action_space.shape[0],
             "algo.joints",
             list(config.joints),
@@ -156,6 +185,7 @@ class Hierarchical:
         self.config = config
         self.boxes = StateDiscretizer(config.bins, config.low, config.high)
         self.subgoals = np.array(list(itertools.product(*config.subgoal_grid)), dtype=np.float64)
+        self.goal = int(np.flatnonzero((self.subgoals == np.asarray(config.goal_posture)).all(axis=1))[0])
         self.rbf = RBFFeatures(config.centres, config.rbf_low, config.rbf_high, config.widths, config.normalised)
         n_subgoals, n_features, action_dim = len(self.subgoals), self.rbf.size, action_space.shape[0]
         self.q = np.full((self.boxes.n_states, n_subgoals), config.initial_q)
@@ -164,52 +194,77 @@ class Hierarchical:
         self.rng = np.random.default_rng(seed)
         self.joints, self.joint_velocities = list(config.joints), list(config.joint_velocities)
         self._statistics = {"q_error": 0.0, "q_updates": 0, "td_error": 0.0, "steps": 0, "reached": 0}
+        self.transitions: list[tuple[int, int, float, int, bool]] = []  # this episode's (s, g, R, s', fall)
         self.start_episode(explore=True)
 
     # -- the upper level: which sub-goal ----------------------------------------------------------
     def start_episode(self, explore: bool) -> None:
-        """A new episode: the first call of ``act`` chooses a sub-goal."""
+        """A new episode: replay the last one's sub-goals backwards; the first ``act`` chooses a sub-goal."""
+        for _ in range(self.config.replay_sweeps):
+            for transition in reversed(self.transitions):
+                self.q_update(*transition)
+        self.transitions = []
         self.subgoal: int | None = None
         self.subgoal_box, self.steps_in_subgoal = 0, 0
+
+    def reached(self, obs: np.ndarray, subgoal: int) -> bool:
+        """The posture (theta_m, q) is within the tolerances of the sub-goal's (0, g)."""
+        config = self.config
+        joints_reached = np.all(np.abs(obs[self.joints] - self.subgoals[subgoal]) <= config.subgoal_tolerance)
+        return bool(joints_reached and abs(obs[config.balance_index]) <= config.balance_tolerance)
 
     def choose_subgoal(self, obs: np.ndarray, explore: bool) -> None:
         box = self.boxes(obs)
         q = self.q[box]
-        if explore and self.rng.random() < self.config.epsilon:
+        if self.reached(obs, self.goal):
+            self.subgoal = self.goal
+        elif explore and self.rng.random() < self.config.epsilon:
             self.subgoal = int(self.rng.integers(len(q)))
         elif explore:
             self.subgoal = int(self.rng.choice(np.flatnonzero(q == q.max())))
         else:
             self.subgoal = int(q.argmax())
         self.subgoal_box, self.steps_in_subgoal = box, 0
+        self.subgoal_start = obs[self.joints].copy()
 
     def upper_reward(self, next_obs: np.ndarray, height: float) -> float:
         """1 at the final goal, subgoal_reward * Y / L at the sub-goal, 0 elsewhere."""
-        if height >= self.config.goal_height:
+        if self.reached(next_obs, self.goal):
             return 1.0
-        if np.all(np.abs(next_obs[self.joints] - self.subgoals[self.subgoal]) <= self.config.subgoal_tolerance):
+        if self.reached(next_obs, self.subgoal):
             self._statistics["reached"] += 1
             return self.config.subgoal_reward * height
         return 0.0
 
-    def update_upper(self, next_obs: np.ndarray, height: float, terminated: bool) -> None:
+    def q_update(self, box: int, subgoal: int, reward: float, next_box: int, terminated: bool) -> None:
         config = self.config
-        reward = 0.0 if terminated else self.upper_reward(next_obs, height)
-        next_value = 0.0 if terminated else self.q[self.boxes(next_obs)].max()
-        error = reward + config.upper_gamma * next_value - self.q[self.subgoal_box, self.subgoal]
-        self.q[self.subgoal_box, self.subgoal] += config.upper_learning_rate * error
+        next_value = 0.0 if terminated else self.q[next_box].max()
+        error = reward + config.upper_gamma * next_value - self.q[box, subgoal]
+        self.q[box, subgoal] += config.upper_learning_rate * error
         self._statistics["q_error"] += error * error
         self._statistics["q_updates"] += 1
 
+    def update_upper(self, next_obs: np.ndarray, height: float, terminated: bool) -> None:
+        reward = 0.0 if terminated else self.upper_reward(next_obs, height)
+        transition = (self.subgoal_box, self.subgoal, reward, self.boxes(next_obs), terminated)
+        self.q_update(*transition)
+        self.transitions.append(transition)
+
     # -- the lower level: how to reach it ---------------------------------------------------------
+    def servo_reference(self) -> np.ndarray:
+        """q_ref: from the posture at the sub-goal's start to the sub-goal in servo_ramp_steps steps."""
+        progress = min(1.0, self.steps_in_subgoal / self.config.servo_ramp_steps)
+        return self.subgoal_start + progress * (self.subgoals[self.subgoal] - self.subgoal_start)
+
     def mean_action(self, obs: np.ndarray, features: np.ndarray) -> np.ndarray:
-        config, goal = self.config, self.subgoals[self.subgoal]
-        servo = config.servo_gain * (goal - obs[self.joints]) - config.servo_damping * obs[self.joint_velocities]
+        config, reference = self.config, self.servo_reference()
+        servo = config.servo_gain * (reference - obs[self.joints]) - config.servo_damping * obs[self.joint_velocities]
         return np.clip(servo + features @ self.actor_weights[self.subgoal], -1.0, 1.0)
 
     def achievement(self, obs: np.ndarray) -> float:
-        error = obs[self.joints] - self.subgoals[self.subgoal]
-        return float(np.exp(-(error @ error) / (2 * self.config.subgoal_tolerance**2)))
+        config, error = self.config, obs[self.joints] - self.subgoals[self.subgoal]
+        balance_error = obs[config.balance_index] / config.balance_tolerance
+        return float(np.exp(-(error @ error) / (2 * config.subgoal_tolerance**2) - balance_error**2 / 2))
 
     # -- the protocol ------------------------------------------------------------------------------
     def act(self, obs: np.ndarray, explore: bool) -> np.ndarray:
@@ -253,6 +308,7 @@ class Hierarchical:
             "critic_weights": self.critic_weights.copy(),
             "actor_weights": self.actor_weights.copy(),
             "rng": self.rng.bit_generator.state,
+            "transitions": list(self.transitions),
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -260,3 +316,4 @@ class Hierarchical:
         self.critic_weights = state["critic_weights"].copy()
         self.actor_weights = state["actor_weights"].copy()
         self.rng.bit_generator.state = state["rng"]
+        self.transitions = list(state["transitions"])
