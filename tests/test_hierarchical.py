@@ -22,17 +22,59 @@ def test_subgoals_are_the_grid_of_joint_postures():
     learner = make_learner(subgoal_grid=[[0.0, 3.0], [0.0, -1.0, -2.0]])
     assert learner.subgoals.shape == (6, 2)
     assert learner.q.shape == (learner.boxes.n_states, 6)
+    assert tuple(learner.subgoals[learner.goal]) == (0.0, 0.0)
+
+
+def subgoal_index(learner: Hierarchical, posture) -> int:
+    return int(np.flatnonzero((learner.subgoals == posture).all(axis=1))[0])
 
 
 def test_upper_reward_goal_subgoal_and_elsewhere():
     learner = make_learner()
-    learner.subgoal = 0  # (hip, knee) = (0, 0)
-    at_subgoal = np.zeros(7)
-    assert learner.upper_reward(at_subgoal, height=0.95) == 1.0  # the final goal
-    assert learner.upper_reward(at_subgoal, height=0.5) == 0.4 * 0.5  # sub-goal reached, Y / L = 0.5
+    learner.subgoal = subgoal_index(learner, (1.6, -0.5))
+    upright = np.zeros(7)
+    assert learner.upper_reward(upright, height=0.95) == 1.0  # the final goal: upright, balanced
+    crouch = np.zeros(7)
+    crouch[1], crouch[2], crouch[6] = 1.7, -0.4, -0.3  # near (1.6, -0.5), the centre of mass over the foot
+    assert learner.upper_reward(crouch, height=0.5) == 0.4 * 0.5
+    crouch[6] = -1.0  # the same joints, the centre of mass far behind the foot (sitting): not reached
+    assert learner.upper_reward(crouch, height=0.5) == 0.0
     far = np.zeros(7)
-    far[1] = 1.0  # hip 1 rad away from the sub-goal
+    far[1] = 2.6  # hip 1 rad away from the sub-goal
     assert learner.upper_reward(far, height=0.5) == 0.0
+
+
+def test_at_the_goal_posture_the_upper_level_holds_it():
+    learner = make_learner()
+    learner.q[:, learner.goal] = -1.0  # however low Q rates it
+    learner.choose_subgoal(np.zeros(7), explore=True)
+    assert learner.subgoal == learner.goal
+    sitting = np.zeros(7)
+    sitting[1], sitting[2], sitting[6] = 2.9, -2.0, -1.2
+    learner.choose_subgoal(sitting, explore=True)
+    assert learner.subgoal != learner.goal
+
+
+def test_the_servo_reference_ramps_to_the_subgoal():
+    learner = make_learner(servo_ramp_steps=4)
+    start = np.zeros(7)
+    start[1], start[2] = 2.9, -2.0
+    learner.choose_subgoal(start, explore=False)
+    learner.subgoal = subgoal_index(learner, (3.0, 0.0))
+    learner.steps_in_subgoal = 1
+    np.testing.assert_allclose(learner.servo_reference(), [2.925, -1.5])
+    learner.steps_in_subgoal = 6
+    np.testing.assert_allclose(learner.servo_reference(), [3.0, 0.0])
+
+
+def test_backward_replay_carries_a_late_reward_to_the_first_subgoal():
+    """Three sub-goals, a reward at the last: one backward replay updates the first with it."""
+    for sweeps, carried in ((0, False), (1, True)):
+        learner = make_learner(replay_sweeps=sweeps, initial_q=0.0, upper_learning_rate=1.0)
+        learner.transitions = [(0, 1, 0.0, 5, False), (5, 2, 0.0, 9, False), (9, 3, 0.5, 12, False)]
+        learner.start_episode(explore=True)
+        assert (learner.q[0, 1] > 0) == carried
+        assert learner.transitions == []
 
 
 def test_a_fall_ends_the_subgoal_with_target_zero():
