@@ -178,7 +178,13 @@ BAD_INPUT = [
     ),
     (
         ["algo=hierarchical"],
-        "algo.bins=[1, 4, 4, 1, 1, 1, 4] is not allowed; one bin count per observation dimension (4)",
+        "algo.bins=[1, 4, 4, 2, 1, 1, 4] is not allowed; one bin count per observation dimension (4)",
+    ),
+    (["experiment=hierarchical_standup", "algo.goal_posture=[0.5,0.0]"], "(the goal is a sub-goal)"),
+    (["experiment=hierarchical_standup", "algo.servo_ramp_steps=0"], "servo_ramp_steps >= 1"),
+    (
+        ["experiment=hierarchical_standup", "algo.balance_index=9"],
+        "algo.balance_index=9 is not allowed; the observation",
     ),
     (["algo=power"], "algo.demonstration='ball_in_cup' is not allowed; it is a demonstration for env=ball_in_cup"),
     (["experiment=power_ball_in_cup", "algo.sigma=0"], "algo.sigma=0.0 is not allowed; sigma > 0"),

@@ -10,7 +10,7 @@ import numpy as np
 import envs  # noqa: F401
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 
-from .conftest import read_summary, train
+from .conftest import train
 
 
 def make_learner(**overrides) -> Hierarchical:
@@ -89,19 +89,21 @@ def test_a_fall_ends_the_subgoal_with_target_zero():
 
 def test_greedy_servo_moves_the_joints_towards_the_subgoal():
     learner = make_learner()
-    learner.subgoal = int(np.flatnonzero((learner.subgoals == (3.0, 0.0)).all(axis=1))[0])
     obs = np.zeros(7)
     obs[1], obs[2] = 1.0, -2.0  # hip below, knee below the sub-goal (3, 0): both torques positive
+    learner.choose_subgoal(obs, explore=False)
+    learner.subgoal, learner.steps_in_subgoal = subgoal_index(learner, (3.0, 0.0)), 1
     assert (learner.mean_action(obs, learner.rbf(obs)) > 0).all()
 
 
-def test_learns_to_stop_falling_within_100_trials(run_dir):
-    """The untrained learner falls within a second; after 100 trials its greedy policy sits safely.
+def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
+    """The untrained learner falls within a second; within 250 trials its greedy policy gets up.
 
-    It does not stand up within this budget (nor within the benchmark's 300 trials)."""
-    train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=100", "seed=0")
-    summary = read_summary(run_dir)
+    Sitting still for the 5 s would return about 102 (Y / L = 0.41 at each of 250 steps); a mean
+    greedy return above 120 needs the robot risen for much of the episode. It does not yet stand
+    for the required 3 s on all 5 evaluation starts within this budget (see the benchmark)."""
+    train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=250", "seed=0")
     with open(run_dir / "metrics.csv") as f:
         evals = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/mean_reward"]
     assert evals[0] < 20  # falls within about 50 steps
-    assert summary["final_eval_return"] > 50  # survives most of the 250 steps
+    assert max(evals) > 120
