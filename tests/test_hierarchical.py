@@ -10,7 +10,7 @@ import numpy as np
 import envs  # noqa: F401
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 
-from .conftest import read_summary, train
+from .conftest import train
 
 
 def make_learner(**overrides) -> Hierarchical:
@@ -22,17 +22,59 @@ def test_subgoals_are_the_grid_of_joint_postures():
     learner = make_learner(subgoal_grid=[[0.0, 3.0], [0.0, -1.0, -2.0]])
     assert learner.subgoals.shape == (6, 2)
     assert learner.q.shape == (learner.boxes.n_states, 6)
+    assert tuple(learner.subgoals[learner.goal]) == (0.0, 0.0)
+
+
+def subgoal_index(learner: Hierarchical, posture) -> int:
+    return int(np.flatnonzero((learner.subgoals == posture).all(axis=1))[0])
 
 
 def test_upper_reward_goal_subgoal_and_elsewhere():
     learner = make_learner()
-    learner.subgoal = 0  # (hip, knee) = (0, 0)
-    at_subgoal = np.zeros(7)
-    assert learner.upper_reward(at_subgoal, height=0.95) == 1.0  # the final goal
-    assert learner.upper_reward(at_subgoal, height=0.5) == 0.4 * 0.5  # sub-goal reached, Y / L = 0.5
+    learner.subgoal = subgoal_index(learner, (1.6, -0.5))
+    upright = np.zeros(7)
+    assert learner.upper_reward(upright, height=0.95) == 1.0  # the final goal: upright, balanced
+    crouch = np.zeros(7)
+    crouch[1], crouch[2], crouch[6] = 1.7, -0.4, -0.3  # near (1.6, -0.5), the centre of mass over the foot
+    assert learner.upper_reward(crouch, height=0.5) == 0.4 * 0.5
+    crouch[6] = -1.0  # the same joints, the centre of mass far behind the foot (sitting): not reached
+    assert learner.upper_reward(crouch, height=0.5) == 0.0
     far = np.zeros(7)
-    far[1] = 1.0  # hip 1 rad away from the sub-goal
+    far[1] = 2.6  # hip 1 rad away from the sub-goal
     assert learner.upper_reward(far, height=0.5) == 0.0
+
+
+def test_at_the_goal_posture_the_upper_level_holds_it():
+    learner = make_learner()
+    learner.q[:, learner.goal] = -1.0  # however low Q rates it
+    learner.choose_subgoal(np.zeros(7), explore=True)
+    assert learner.subgoal == learner.goal
+    sitting = np.zeros(7)
+    sitting[1], sitting[2], sitting[6] = 2.9, -2.0, -1.2
+    learner.choose_subgoal(sitting, explore=True)
+    assert learner.subgoal != learner.goal
+
+
+def test_the_servo_reference_ramps_to_the_subgoal():
+    learner = make_learner(servo_ramp_steps=4)
+    start = np.zeros(7)
+    start[1], start[2] = 2.9, -2.0
+    learner.choose_subgoal(start, explore=False)
+    learner.subgoal = subgoal_index(learner, (3.0, 0.0))
+    learner.steps_in_subgoal = 1
+    np.testing.assert_allclose(learner.servo_reference(), [2.925, -1.5])
+    learner.steps_in_subgoal = 6
+    np.testing.assert_allclose(learner.servo_reference(), [3.0, 0.0])
+
+
+def test_backward_replay_carries_a_late_reward_to_the_first_subgoal():
+    """Three sub-goals, a reward at the last: one backward replay updates the first with it."""
+    for sweeps, carried in ((0, False), (1, True)):
+        learner = make_learner(replay_sweeps=sweeps, initial_q=0.0, upper_learning_rate=1.0)
+        learner.transitions = [(0, 1, 0.0, 5, False), (5, 2, 0.0, 9, False), (9, 3, 0.5, 12, False)]
+        learner.start_episode(explore=True)
+        assert (learner.q[0, 1] > 0) == carried
+        assert learner.transitions == []
 
 
 def test_a_fall_ends_the_subgoal_with_target_zero():
@@ -47,19 +89,21 @@ def test_a_fall_ends_the_subgoal_with_target_zero():
 
 def test_greedy_servo_moves_the_joints_towards_the_subgoal():
     learner = make_learner()
-    learner.subgoal = int(np.flatnonzero((learner.subgoals == (3.0, 0.0)).all(axis=1))[0])
     obs = np.zeros(7)
     obs[1], obs[2] = 1.0, -2.0  # hip below, knee below the sub-goal (3, 0): both torques positive
+    learner.choose_subgoal(obs, explore=False)
+    learner.subgoal, learner.steps_in_subgoal = subgoal_index(learner, (3.0, 0.0)), 1
     assert (learner.mean_action(obs, learner.rbf(obs)) > 0).all()
 
 
-def test_learns_to_stop_falling_within_100_trials(run_dir):
-    """The untrained learner falls within a second; after 100 trials its greedy policy sits safely.
+def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
+    """The untrained learner falls within a second; within 250 trials its greedy policy gets up.
 
-    It does not stand up within this budget (nor within the benchmark's 300 trials)."""
-    train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=100", "seed=0")
-    summary = read_summary(run_dir)
+    Sitting still for the 5 s would return about 102 (Y / L = 0.41 at each of 250 steps); a mean
+    greedy return above 120 needs the robot risen for much of the episode. It does not yet stand
+    for the required 3 s on all 5 evaluation starts within this budget (see the benchmark)."""
+    train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=250", "seed=0")
     with open(run_dir / "metrics.csv") as f:
         evals = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/mean_reward"]
     assert evals[0] < 20  # falls within about 50 steps
-    assert summary["final_eval_return"] > 50  # survives most of the 250 steps
+    assert max(evals) > 120
