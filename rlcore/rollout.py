@@ -154,18 +154,16 @@ def _run_chunk(tasks: list[RolloutTask]) -> list[Episode]:
 
 
 class Rollouts:
-    """Rolls out populations of policies on ``workers`` processes (1: in this process)."""
+    """Rolls out populations of policies on ``workers`` processes: this one and ``workers - 1`` others."""
 
     def __init__(self, env_id: str, env_kwargs: dict, layout: PolicyLayout, workers: int = 1):
         self.layout = layout
         self.workers = workers
-        self._env = None
         self._pool = None
-        if workers == 1:
-            self._env = gym.make(env_id, **env_kwargs)
-        else:
+        self._env = gym.make(env_id, **env_kwargs)
+        if workers > 1:
             self._pool = ProcessPoolExecutor(
-                max_workers=workers,
+                max_workers=workers - 1,
                 mp_context=multiprocessing.get_context("spawn"),
                 initializer=_init_worker,
                 initargs=(env_id, env_kwargs, layout),
@@ -175,9 +173,11 @@ class Rollouts:
         """Episodes in the order of ``tasks``."""
         if self._pool is None:
             return [run_episode(self._env, self.layout, task) for task in tasks]
-        # Interleaved chunks balance long and short episodes between the workers.
+        # Interleaved chunks balance long and short episodes; this process rolls out the first.
         chunks = [tasks[i :: self.workers] for i in range(self.workers)]
-        results = list(self._pool.map(_run_chunk, chunks))
+        futures = [self._pool.submit(_run_chunk, chunk) for chunk in chunks[1:]]
+        results = [[run_episode(self._env, self.layout, task) for task in chunks[0]]]
+        results += [future.result() for future in futures]
         episodes: list[Episode] = [None] * len(tasks)  # type: ignore[list-item]
         for i, chunk in enumerate(results):
             episodes[i :: self.workers] = chunk
@@ -186,5 +186,4 @@ class Rollouts:
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown()
-        if self._env is not None:
-            self._env.close()
+        self._env.close()

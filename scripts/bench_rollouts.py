@@ -1,4 +1,4 @@
-"""Episode throughput of batched rollouts (worker processes) against one episode after another.
+"""Episode throughput of batched rollouts (this process and worker processes) against one episode after another.
 
 Rolls out the same population of linear policies on ``rlcore/CartPole-v0`` with ``workers=1``
 (the sequential loop, in this process) and ``workers=N``, alternating over several rounds after

@@ -38,7 +38,9 @@ def test_numpy_policy_matches_the_torch_module_with_the_same_flat_parameters(hid
     np.testing.assert_allclose(layout.forward(layout.layers(theta), obs), expected, rtol=1e-5, atol=1e-6)
 
 
-def test_batched_and_sequential_rollouts_give_identical_episodes():
+@pytest.mark.parametrize("workers", [2, 3])
+def test_batched_and_sequential_rollouts_give_identical_episodes(workers):
+    """The population is split into interleaved shares: this process rolls out one, workers the rest."""
     layout = PolicyLayout(obs_dim=4, action_dim=1)
     rng = np.random.default_rng(1)
     tasks = [RolloutTask(theta=rng.normal(0, 1, layout.size), env_seed=k) for k in range(4)]
@@ -49,7 +51,7 @@ def test_batched_and_sequential_rollouts_give_identical_episodes():
     ]
     tasks = [RolloutTask(theta=t.theta, exploration=t.exploration, record=True, env_seed=t.env_seed) for t in tasks]
     sequential = Rollouts("rlcore/CartPole-v0", {}, layout, workers=1)
-    batched = Rollouts("rlcore/CartPole-v0", {}, layout, workers=2)
+    batched = Rollouts("rlcore/CartPole-v0", {}, layout, workers=workers)
     try:
         first, second = sequential.run(tasks), batched.run(tasks)
     finally:
