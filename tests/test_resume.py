@@ -169,3 +169,22 @@ def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
     )
     assert train(run_dir, *SHORT_RUN).returncode == 0
     assert read_summary(run_dir)["total_episodes"] == 40
+
+
+def test_killed_hierarchical_run_resumes_with_the_same_results(tmp_path):
+    """The stand-up learner keeps two levels of tables, critics and actors: all of them resume."""
+    overrides = [
+        "experiment=hierarchical_standup",
+        "trainer.max_episodes=60",
+        "trainer.stop_when_solved=false",
+        "seed=3",
+    ]
+    uninterrupted = tmp_path / "uninterrupted"
+    train(uninterrupted, *overrides)
+    run_dir = tmp_path / "killed"
+    interrupt_after(run_dir, 3, signal.SIGKILL, overrides)
+    assert 3 <= iterations_in_checkpoint(run_dir) < 12, "the run should have been killed part-way"
+    train(run_dir, *overrides)
+    expected, got = read_summary(uninterrupted), read_summary(run_dir)
+    assert {k: got[k] for k in RESULT_KEYS} == {k: expected[k] for k in RESULT_KEYS}
+    assert scalars(run_dir)["eval/mean_reward"] == scalars(uninterrupted)["eval/mean_reward"]
