@@ -30,7 +30,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from envs.rendering import SideCameraRendering
+from envs.mujoco_env import MujocoEnv
 
 MODEL_PATH = Path(__file__).parent / "assets" / "ball_in_cup.xml"
 
@@ -69,23 +69,13 @@ def demonstration(dt: float = CONTROL_PERIOD) -> np.ndarray:
     return angles
 
 
-class BallInCupEnv(SideCameraRendering, gym.Env):
+class BallInCupEnv(MujocoEnv):
     """Ball-in-a-cup; see the module docstring for observation, action, reward and success."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 100}
 
     def __init__(self, frame_skip: int = 5, render_mode: str | None = None, width: int = 640, height: int = 480):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode={render_mode!r} is not one of {self.metadata['render_modes']}")
-        if frame_skip < 1:
-            raise ValueError(f"frame_skip={frame_skip} must be >= 1")
-        self.frame_skip = int(frame_skip)
-        self.render_mode = render_mode
-        self._width, self._height = width, height
-
-        self.model = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
-        self.data = mujoco.MjData(self.model)
-        self.dt = self.model.opt.timestep * self.frame_skip
+        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
         self._arm_qpos = np.array([self.model.joint(name).qposadr[0] for name in ARM_JOINTS])
         self._arm_qvel = np.array([self.model.joint(name).dofadr[0] for name in ARM_JOINTS])
         self._reference_low = self.model.jnt_range[[self.model.joint(n).id for n in ARM_JOINTS], 0]
@@ -102,7 +92,6 @@ class BallInCupEnv(SideCameraRendering, gym.Env):
         self._reference_velocity = np.zeros(3)
         self._lateral_before, self._height_above_rim = 0.0, 0.0
         self._best_closeness = 0.0
-        self._renderer = None
 
     # -- gymnasium API -----------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):

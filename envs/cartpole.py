@@ -37,7 +37,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from envs.rendering import SideCameraRendering
+from envs.mujoco_env import MujocoEnv
 
 MODEL_PATH = Path(__file__).parent / "assets" / "cartpole.xml"
 
@@ -48,7 +48,7 @@ RAIL_LIMIT = 2.4
 UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS = 100
 
 
-class CartPoleEnv(SideCameraRendering, gym.Env):
+class CartPoleEnv(MujocoEnv):
     """Pole-balancing car; see the module docstring for observation, reward and tasks."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
@@ -68,22 +68,12 @@ class CartPoleEnv(SideCameraRendering, gym.Env):
             raise ValueError(f"task={task!r} is not one of {list(TASKS)}")
         if actions not in ACTIONS:
             raise ValueError(f"actions={actions!r} is not one of {list(ACTIONS)}")
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode={render_mode!r} is not one of {self.metadata['render_modes']}")
-        if frame_skip < 1:
-            raise ValueError(f"frame_skip={frame_skip} must be >= 1")
         if start_spread is not None and (len(start_spread) != 4 or min(start_spread) < 0):
             raise ValueError(f"start_spread={list(start_spread)} must be 4 half-widths >= 0")
         self.start_spread = np.full(4, 0.05) if start_spread is None else np.asarray(start_spread, dtype=np.float64)
         self.task = task
         self.actions = actions
-        self.frame_skip = int(frame_skip)
-        self.render_mode = render_mode
-        self._width, self._height = width, height
-
-        self.model = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
-        self.data = mujoco.MjData(self.model)
-        self.dt = self.model.opt.timestep * self.frame_skip
+        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
         self.max_force = float(self.model.actuator_gear[0, 0])
 
         if actions == "continuous":
@@ -102,7 +92,6 @@ class CartPoleEnv(SideCameraRendering, gym.Env):
         self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
 
         self._upright_steps = 0
-        self._renderer = None
 
     # -- gymnasium API -----------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):

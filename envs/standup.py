@@ -34,7 +34,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from envs.rendering import SideCameraRendering
+from envs.mujoco_env import MujocoEnv
 
 MODEL_PATH = Path(__file__).parent / "assets" / "standup.xml"
 
@@ -46,23 +46,13 @@ STANDING_HEIGHT = 0.9  # Y / L at least this: standing
 STANDING_STEPS_FOR_SUCCESS = 150  # 3 s at 50 Hz
 
 
-class StandUpEnv(SideCameraRendering, gym.Env):
+class StandUpEnv(MujocoEnv):
     """Stand-up leg; see the module docstring for observation, reward, termination and success."""
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
 
     def __init__(self, frame_skip: int = 5, render_mode: str | None = None, width: int = 640, height: int = 480):
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode={render_mode!r} is not one of {self.metadata['render_modes']}")
-        if frame_skip < 1:
-            raise ValueError(f"frame_skip={frame_skip} must be >= 1")
-        self.frame_skip = int(frame_skip)
-        self.render_mode = render_mode
-        self._width, self._height = width, height
-
-        self.model = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
-        self.data = mujoco.MjData(self.model)
-        self.dt = self.model.opt.timestep * self.frame_skip
+        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
         self.max_torques = self.model.actuator_gear[:, 0].copy()  # hip, knee (N m)
         self._qpos = {name: self.model.joint(name).qposadr[0] for name in ("rootx", "rootz", "pitch", "knee", "hip")}
         self._qvel = {name: self.model.joint(name).dofadr[0] for name in ("pitch", "knee", "hip")}
@@ -80,7 +70,6 @@ class StandUpEnv(SideCameraRendering, gym.Env):
         high[[0, 1, 2, 6]] = np.pi
         self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
         self._standing_steps = 0
-        self._renderer = None
 
     # -- gymnasium API -----------------------------------------------------------------------
     def reset(self, *, seed: int | None = None, options: dict | None = None):
