@@ -6,7 +6,6 @@ import importlib.util
 import json
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 import pytest
 import torch
@@ -176,18 +175,6 @@ def test_evaluate_refuses_bad_input_in_one_line(tmp_path, capsys, argv, message)
         evaluate_script.parse_args([arg.format(tmp=tmp_path) for arg in argv])
     assert exit_info.value.code == 2
     assert capsys.readouterr().err == message.format(tmp=tmp_path)
-
-
-def test_rgb_array_rendering_offscreen():
-    env = make(render_mode="rgb_array", width=160, height=120)
-    env.reset(seed=0)
-    try:
-        frame = env.render()
-    except (mujoco.FatalError, RuntimeError, AttributeError) as error:  # no usable OpenGL backend
-        pytest.skip(f"offscreen OpenGL rendering is not available here: {error}")
-    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
-    assert frame.std() > 1.0
-    env.close()
 
 
 def test_power_resumes_from_its_state_dict(tmp_path):

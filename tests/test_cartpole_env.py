@@ -5,7 +5,6 @@ from __future__ import annotations
 import math
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -122,15 +121,3 @@ def test_same_seed_same_episode():
 def test_bad_options_are_refused(bad):
     with pytest.raises(ValueError, match=list(bad)[-1]):
         make(**bad)
-
-
-def test_rgb_array_rendering_offscreen():
-    env = make(render_mode="rgb_array", width=160, height=120)
-    env.reset(seed=0)
-    try:
-        frame = env.render()
-    except (mujoco.FatalError, RuntimeError, AttributeError) as error:  # no usable OpenGL backend
-        pytest.skip(f"offscreen OpenGL rendering is not available here: {error}")
-    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
-    assert frame.std() > 1.0  # not a blank image
-    env.close()

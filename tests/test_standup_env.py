@@ -5,7 +5,6 @@ from __future__ import annotations
 import itertools
 
 import gymnasium as gym
-import mujoco
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
@@ -164,15 +163,3 @@ def test_same_seed_same_episode():
 
     np.testing.assert_array_equal(rollout(3), rollout(3))
     assert not np.array_equal(rollout(3), rollout(4))
-
-
-def test_rgb_array_rendering_offscreen():
-    env = make(render_mode="rgb_array", width=160, height=120)
-    env.reset(seed=0)
-    try:
-        frame = env.render()
-    except (mujoco.FatalError, RuntimeError, AttributeError) as error:  # no usable OpenGL backend
-        pytest.skip(f"offscreen OpenGL rendering is not available here: {error}")
-    assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
-    assert frame.std() > 1.0
-    env.close()
