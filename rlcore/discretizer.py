@@ -10,6 +10,16 @@ from __future__ import annotations
 
 import numpy as np
 
+from rlcore.errors import require
+
+
+def check_boxes(bins: list[int], low: list[float], high: list[float]) -> None:
+    """Raise ConfigError unless ``bins``, ``low`` and ``high`` describe a grid of boxes."""
+    require(all(b >= 1 for b in bins), "bins", list(bins), "at least 1 bin per state dimension")
+    for key, values in (("low", list(low)), ("high", list(high))):
+        require(len(values) == len(bins), key, values, f"one value per entry of bins ({len(bins)})")
+    require(all(lo < hi for lo, hi in zip(low, high, strict=True)), "high", list(high), "high > low in every dimension")
+
 
 class StateDiscretizer:
     def __init__(self, bins: list[int], low: list[float], high: list[float]):

@@ -53,7 +53,7 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
-from rlcore.discretizer import StateDiscretizer
+from rlcore.discretizer import StateDiscretizer, check_boxes
 from rlcore.errors import ConfigError, check_discount, require
 from rlcore.features import RBFFeatures, check_grid
 
@@ -97,16 +97,7 @@ class HierarchicalConfig:
         check_grid(self.centres, self.rbf_low, self.rbf_high, self.widths)
         check_discount(self.gamma)
         require(0 < self.upper_gamma < 1, "upper_gamma", self.upper_gamma, "0 < upper_gamma < 1")
-        require(all(b >= 1 for b in self.bins), "bins", list(self.bins), "at least 1 bin per state dimension")
-        for key in ("low", "high"):
-            values = list(getattr(self, key))
-            require(len(values) == len(self.bins), key, values, f"one value per entry of bins ({len(self.bins)})")
-        require(
-            all(lo < hi for lo, hi in zip(self.low, self.high, strict=True)),
-            "high",
-            list(self.high),
-            "high > low in every dimension",
-        )
+        check_boxes(self.bins, self.low, self.high)
         require(bool(self.joints), "joints", list(self.joints), "at least one joint for the sub-goals")
         require(
             len(self.joint_velocities) == len(self.joints),

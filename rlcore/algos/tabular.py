@@ -19,7 +19,7 @@ import gymnasium as gym
 import numpy as np
 
 from rlcore.algos.value_iteration import model_of, solve_values
-from rlcore.discretizer import StateDiscretizer
+from rlcore.discretizer import StateDiscretizer, check_boxes
 from rlcore.errors import ConfigError, check_discount, require
 
 OPTIMAL_VALUES_TOLERANCE = 1e-10
@@ -40,16 +40,7 @@ class TabularConfig:
     def __post_init__(self):
         check_discount(self.gamma)
         require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
-        require(all(b >= 1 for b in self.bins), "bins", list(self.bins), "at least 1 bin per state dimension")
-        for key in ("low", "high"):
-            values = list(getattr(self, key))
-            require(len(values) == len(self.bins), key, values, f"one value per entry of bins ({len(self.bins)})")
-        require(
-            all(lo < hi for lo, hi in zip(self.low, self.high, strict=True)),
-            "high",
-            list(self.high),
-            "high > low in every dimension",
-        )
+        check_boxes(self.bins, self.low, self.high)
 
 
 class TabularLearner:
