@@ -17,10 +17,10 @@ Both explore by default with state-dependent exploration (``exploration=sde``, R
 2008): Theta_e drawn once per episode, with the episode's exact score. For the linear policy its
 Fisher matrix w.r.t. W is I / sigma^2 whatever the states (the episode's weights W + Theta_e^T
 are a draw from N(W, sigma^2)), so w follows the gains that raise the return most per unit of
-exploration noise. With noise at every step
-(``gaussian``) the Fisher matrix sum_t s_t s_t^T / sigma^2 of the cart-pole's short first
-episodes is ill-conditioned, and w points to the angle gain and to negative velocity gains
-(benchmarks/natural_gradient_diagnosis.md): on the balance task eNAC and NPG then fail.
+exploration noise. With noise at every step (``gaussian``) the Fisher matrix
+sum_t s_t s_t^T / sigma^2 of the cart-pole's short first episodes is ill-conditioned, and w
+points to the angle gain and to negative velocity gains (benchmarks/natural_gradient_diagnosis.md):
+on the balance task eNAC and NPG then fail.
 """
 
 from __future__ import annotations
