@@ -14,14 +14,14 @@ Seed 002 p.63-66. The task is split in two levels:
 
   where R = 1 if the robot is at the final goal, the upright posture (theta_m = 0, q =
   ``goal_posture``, within the same tolerances), R = ``subgoal_reward`` * Y / L (< 0.5; the env's
-  reward is Y / L) if it reached the sub-goal (every joint
-  within ``subgoal_tolerance`` and |theta_m| <= ``balance_tolerance``), and 0 otherwise: sitting,
-  the centre of mass behind the foot, earns nothing, a crouch on the foot earns. Sub-goals are
-  picked epsilon-greedily, except at the final goal: there the upper level picks the goal posture
-  itself, and its servo holds the robot upright (whether it stays up is the env's to judge; Q
-  learns it from the rewards that follow). At the start of an episode the previous training episode's sub-goal
-  transitions are replayed ``replay_sweeps`` times, last to first (Lin's backward replay, 1992),
-  so that a reward found deep in the sequence reaches the sitting start within one episode.
+  reward is Y / L) if it reached the sub-goal (every joint within ``subgoal_tolerance`` and
+  |theta_m| <= ``balance_tolerance``), and 0 otherwise: sitting, the centre of mass behind the
+  foot, earns nothing, a crouch on the foot earns. Sub-goals are picked epsilon-greedily, except
+  at the final goal: there the upper level picks the goal posture itself, and its servo holds the
+  robot upright (whether it stays up is the env's to judge; Q learns it from the rewards that
+  follow). At the start of an episode the previous episode's sub-goal transitions are replayed
+  ``replay_sweeps`` times, last to first (Lin's backward replay, 1992), so that a reward found
+  deep in the sequence reaches the sitting start within one episode.
 
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
