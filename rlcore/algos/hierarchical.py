@@ -19,9 +19,10 @@ Seed 002 p.63-66. The task is split in two levels:
   foot, earns nothing, a crouch on the foot earns. Sub-goals are picked epsilon-greedily, except
   at the final goal: there the upper level picks the goal posture itself, and its servo holds the
   robot upright (whether it stays up is the env's to judge; Q learns it from the rewards that
-  follow). At the start of an episode the previous episode's sub-goal transitions are replayed
-  ``replay_sweeps`` times, last to first (Lin's backward replay, 1992), so that a reward found
-  deep in the sequence reaches the sitting start within one episode.
+  follow). At the start of the next episode (training or evaluation) the last training
+  episode's sub-goal transitions are replayed ``replay_sweeps`` times, last to first (Lin's
+  backward replay, 1992), so that a reward found deep in the sequence reaches the sitting start
+  within one episode.
 
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
