@@ -159,6 +159,10 @@ BAD_INPUT = [
     (["algo=value_iteration"], "algo=value_iteration needs the env's transition tables: use env=gridworld"),
     (["algo=policy_iteration", "env=gridworld", "algo.gamma=1"], "0 < gamma < 1"),
     (["algo=qlearning", "env=gridworld", "algo.learning_rate=0"], "algo.learning_rate=0.0 is not allowed"),
+    (
+        ["algo=mc", "env=gridworld", "algo.step_size=average"],
+        "algo.step_size='average' is not allowed; one of ['forgetting', 'constant', 'sample_average']",
+    ),
     (["env=gridworld", "env.slip=1.5"], "env.slip=1.5 is not allowed; 0 <= slip <= 1"),
     (["env=gridworld", "env.actions=continuous"], "the gridworld has discrete actions only"),
     (["algo=lspi"], "algo=lspi needs discrete actions: use env.actions=discrete"),

@@ -5,10 +5,12 @@ from __future__ import annotations
 import csv
 import json
 
+import gymnasium as gym
 import numpy as np
 import pytest
 from hydra import compose, initialize_config_dir
 
+from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.cli import CONFIG_DIR
 from rlcore.config import register_schemas
 from rlcore.discretizer import StateDiscretizer
@@ -63,3 +65,34 @@ def test_qlearning_on_the_discretized_cartpole_balances_the_pole(tmp_path):
     summary = train_in_process(tmp_path, ["experiment=qlearning_cartpole", "seed=0", "trainer.max_episodes=300"])
     assert summary["episodes_to_solve"] is not None, f"not solved within 300 episodes: {summary}"
     assert logged(tmp_path, "train/q_loss") and not logged(tmp_path, "train/value_error_mean")  # no model
+
+
+def one_step_mc(step_size: str) -> MonteCarlo:
+    """MC on a 3-state, 2-action table, undiscounted, learning_rate 0.1."""
+    config = MonteCarloConfig(gamma=1.0, learning_rate=0.1, step_size=step_size)
+    return MonteCarlo(config, gym.spaces.Discrete(3), gym.spaces.Discrete(2), seed=0)
+
+
+def one_step_episode(mc: MonteCarlo, action: int, reward: float) -> None:
+    """One step from state 0 into the terminal state 2, then the update."""
+    mc.observe(0, action, reward, 2, True)
+    mc.update()
+
+
+def test_mc_forgetting_fades_an_estimate_by_the_episodes_since_its_last_update():
+    """step_size=forgetting: alpha = 1 - (1 - learning_rate)^(episodes since the last update)."""
+    mc = one_step_mc("forgetting")
+    one_step_episode(mc, 0, -4.0)
+    assert mc.q[0, 0] == -4.0  # the first return replaces the initial value
+    one_step_episode(mc, 0, -2.0)
+    assert mc.q[0, 0] == pytest.approx(-4.0 + 0.1 * 2.0)  # updated again in the next episode: alpha 0.1
+    for _ in range(9):
+        one_step_episode(mc, 1, -1.0)  # nine episodes that leave (0, 0) alone
+    one_step_episode(mc, 0, -10.0)
+    assert mc.q[0, 0] == pytest.approx(-3.8 + (1 - 0.9**10) * (-10.0 + 3.8))
+
+
+def test_mc_constant_alpha_starts_from_the_initial_value():
+    mc = one_step_mc("constant")
+    one_step_episode(mc, 0, -4.0)
+    assert mc.q[0, 0] == pytest.approx(-0.4)
