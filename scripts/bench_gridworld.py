@@ -3,7 +3,7 @@
     python scripts/bench_gridworld.py [--seeds 10] [--episodes 2000] [--algos qlearning sarsa mc]
 
 Value iteration gives V* and the optimal return from the start (-17). Each learner then runs
-``train.py`` once per seed (``runs/bench/gridworld/<algo>/seed<k>``, one at a time, a finished
+``train.py`` once per seed (``runs/bench/gridworld-<episodes>/<algo>/seed<k>``, one at a time, a finished
 run is not run again) for a fixed budget, with ``stop_when_solved=false`` so that its learning
 curve covers the whole budget. Per seed: the first evaluation whose greedy episode reaches the goal
 with the optimal return (``episodes_to_solve``), whether the final greedy policy still does, and
@@ -80,7 +80,7 @@ def main() -> None:
     episodes = list(range(CURVE_EVERY, args.episodes + 1, CURVE_EVERY))
     results, curves = {}, {}
     for algo in args.algos:
-        runs = ROOT / "runs" / "bench" / "gridworld" / algo
+        runs = ROOT / "runs" / "bench" / f"gridworld-{args.episodes}" / algo  # one set of runs per budget
         summaries = [run_seed([f"algo={algo}", *overrides], runs / f"seed{s}", s) for s in range(args.seeds)]
         for summary in summaries:
             summary["final_greedy_optimal"] = abs(summary["final_eval_return"] - optimal_return) < 1e-9
