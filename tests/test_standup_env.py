@@ -11,6 +11,7 @@ from gymnasium.utils.env_checker import check_env
 
 import envs  # noqa: F401
 from envs.standup import STANDING_HEIGHT
+from envs.standup_swing import ramped_servo_sequence, servo_action
 
 
 def make(**kwargs) -> gym.Env:
@@ -64,7 +65,7 @@ def test_the_leg_folds_up_without_torque():
 
 def servo(target):
     """A stiff joint servo towards (hip, knee), saturating at the torque limits."""
-    return lambda obs: np.clip(10 * (np.asarray(target) - obs[1:3]) - 0.3 * obs[4:6], -1, 1).astype(np.float32)
+    return lambda obs: servo_action(obs, target)
 
 
 def test_held_upright_it_stands_and_succeeds_after_3_s():
@@ -116,21 +117,6 @@ def test_no_posture_with_the_hip_on_the_floor_has_the_centre_of_mass_over_the_fo
     assert offset == pytest.approx(0.02) and half_length == pytest.approx(0.14)  # heel 12 cm, toe 16 cm from the ankle
     assert sitting_postures > 100
     assert closest < -0.03  # the centre of mass at least 3 cm behind the heel
-
-
-def ramped_servo_sequence(env: gym.Env, sequence, steps: int = 8, ramp: int = 4) -> tuple[int, bool, dict]:
-    """Each target held for ``steps`` steps, the servo's reference moving to it in ``ramp`` steps."""
-    obs = env.unwrapped._observation()
-    steps_done, terminated, info = 0, False, {}
-    for target in sequence:
-        start = obs[1:3].copy()
-        for k in range(1, steps + 1):
-            reference = start + min(1.0, k / ramp) * (np.asarray(target) - start)
-            obs, _, terminated, truncated, info = env.step(servo(reference)(obs))
-            steps_done += 1
-            if terminated or truncated:
-                return steps_done, terminated, info
-    return steps_done, terminated, info
 
 
 def test_a_swing_of_the_legs_stands_up():

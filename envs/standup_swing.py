@@ -1,0 +1,42 @@
+"""Scripted servo swings for the stand-up leg: what a sequence of joint targets can do.
+
+The tests use them to show that the leg can stand up with momentum and not without it;
+``scripts/standup_swings.py`` uses them to measure how many start states a swing stands up from.
+The servo is the hierarchical learner's (rlcore/algos/hierarchical.py) without its learned term:
+u = clip(10 (q_ref - q) - 0.3 q_dot, -1, 1) on (hip, knee), the reference moving to each target
+in ``ramp`` steps.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import gymnasium as gym
+import numpy as np
+
+SERVO_GAIN, SERVO_DAMPING = 10.0, 0.3
+JOINTS, JOINT_VELOCITIES, THETA_M = slice(1, 3), slice(4, 6), 6  # observation indices
+
+
+def servo_action(obs: np.ndarray, reference) -> np.ndarray:
+    """A stiff joint servo towards the (hip, knee) reference, saturating at the torque limits."""
+    torque = SERVO_GAIN * (np.asarray(reference) - obs[JOINTS]) - SERVO_DAMPING * obs[JOINT_VELOCITIES]
+    return np.clip(torque, -1, 1).astype(np.float32)
+
+
+def ramped_servo_sequence(env: gym.Env, targets: Sequence, steps: int = 8, ramp: int = 4) -> tuple[int, bool, dict]:
+    """Each target held for ``steps`` steps, the servo's reference moving to it in ``ramp`` steps.
+
+    Returns (steps run, terminated, the last step's info).
+    """
+    obs = env.unwrapped._observation()
+    steps_done, info = 0, {}
+    for target in targets:
+        start = obs[JOINTS].copy()
+        for k in range(1, steps + 1):
+            reference = start + min(1.0, k / ramp) * (np.asarray(target) - start)
+            obs, _, terminated, truncated, info = env.step(servo_action(obs, reference))
+            steps_done += 1
+            if terminated or truncated:
+                return steps_done, terminated, info
+    return steps_done, False, info
