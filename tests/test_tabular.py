@@ -14,6 +14,7 @@ from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.cli import CONFIG_DIR
 from rlcore.config import register_schemas
 from rlcore.discretizer import StateDiscretizer
+from rlcore.errors import ConfigError
 from rlcore.run import run
 
 register_schemas()
@@ -96,3 +97,12 @@ def test_mc_constant_alpha_starts_from_the_initial_value():
     mc = one_step_mc("constant")
     one_step_episode(mc, 0, -4.0)
     assert mc.q[0, 0] == pytest.approx(-0.4)
+
+
+def test_mc_refuses_a_checkpoint_from_before_its_step_sizes():
+    mc = one_step_mc("forgetting")
+    one_step_episode(mc, 0, -4.0)
+    state = mc.state_dict()
+    del state["last_update"]
+    with pytest.raises(ConfigError, match="algo.step_size='forgetting' is not allowed; the checkpoint was written"):
+        one_step_mc("forgetting").load_state_dict(state)

@@ -46,7 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from rlcore.algos.tabular import TabularConfig, TabularLearner
-from rlcore.errors import require
+from rlcore.errors import ConfigError, require
 
 STEP_SIZES = ("forgetting", "constant", "sample_average")
 
@@ -139,6 +139,13 @@ class MonteCarlo(TabularLearner):
         }
 
     def load_state_dict(self, state: dict) -> None:
+        if "last_update" not in state:
+            raise ConfigError(
+                "algo.step_size",
+                self.config.step_size,
+                "the checkpoint was written by MC before it had step sizes (it ran constant alpha); "
+                "start a new run (hydra.run.dir)",
+            )
         super().load_state_dict(state)
         self.visits = state["visits"].copy()
         self.last_update = state["last_update"].copy()
