@@ -23,47 +23,56 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+from collections.abc import Sequence
 
 import gymnasium as gym
 import numpy as np
 
 import envs  # noqa: F401
 from envs.standup_swing import THETA_M, ramped_servo_sequence
+from rlcore.algos.hierarchical import HierarchicalConfig
 from rlcore.provenance import ROOT, provenance
 
 SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
 GRID_SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (1.6, -0.5), (1.6, -0.5)]
-GRID = list(itertools.product((0.0, 1.6, 3.0), (0.0, -0.5, -1.6, -2.6)))
+GRID = list(itertools.product(*HierarchicalConfig().subgoal_grid))  # the learner's 12 sub-goals
 KICK, FOLD, RISE = (3.0, 0.0), (3.0, -2.6), [(3.0, -1.6), (1.6, -0.5)]
 UPRIGHT = [(0.0, 0.0)] * 40
 
 
-def stands_up(start_seed: int, targets) -> bool:
+def started_env(start_seed: int) -> gym.Env:
     env = gym.make("rlcore/StandUp-v0")
     env.reset(seed=start_seed)
+    return env
+
+
+def ends_standing(env: gym.Env, targets: Sequence) -> bool:
+    """The targets, then upright: does the episode end in the env's success?"""
     return bool(ramped_servo_sequence(env, list(targets) + UPRIGHT)[2].get("is_success"))
 
 
+def starts_stood_up(seeds: list[int], targets: Sequence) -> int:
+    return sum(ends_standing(started_env(seed), targets) for seed in seeds)
+
+
 def closed_loop_fold(start_seed: int) -> bool:
-    env = gym.make("rlcore/StandUp-v0")
-    obs, _ = env.reset(seed=start_seed)
+    env = started_env(start_seed)
     _, terminated, _ = ramped_servo_sequence(env, [KICK])
     for _ in range(6):
         if terminated or env.unwrapped._observation()[THETA_M] >= 0:
             break
         _, terminated, _ = ramped_servo_sequence(env, [FOLD])
-    return not terminated and bool(ramped_servo_sequence(env, RISE + UPRIGHT)[2].get("is_success"))
+    return not terminated and ends_standing(env, RISE)
 
 
-def local_search(seeds: list[int], candidates: int) -> tuple[list, int]:
+def local_search(seeds: list[int], candidates: int, start: list, start_score: int) -> tuple[list, int]:
     rng = np.random.default_rng(0)
-    best = list(GRID_SWING)
-    best_score = sum(stands_up(s, best) for s in seeds)
+    best, best_score = list(start), start_score
     for _ in range(candidates):
         candidate = list(best)
         for _ in range(rng.integers(1, 3)):
             candidate[rng.integers(len(candidate))] = GRID[rng.integers(len(GRID))]
-        score = sum(stands_up(s, candidate) for s in seeds)
+        score = starts_stood_up(seeds, candidate)
         if score >= best_score:
             best, best_score = candidate, score
     return best, best_score
@@ -75,10 +84,11 @@ def main() -> None:
     parser.add_argument("--search", type=int, default=250, help="candidates of the local search")
     args = parser.parse_args()
     seeds = list(range(1000, 1000 + args.starts))
-    best, best_score = local_search(seeds, args.search)
+    grid_swing_score = starts_stood_up(seeds, GRID_SWING)
+    best, best_score = local_search(seeds, args.search, GRID_SWING, grid_swing_score)
     rows = [
-        ("the env tests' swing", SWING, sum(stands_up(s, SWING) for s in seeds)),
-        ("the grid's nearest swing", GRID_SWING, sum(stands_up(s, GRID_SWING) for s in seeds)),
+        ("the env tests' swing", SWING, starts_stood_up(seeds, SWING)),
+        ("the grid's nearest swing", GRID_SWING, grid_swing_score),
         (f"best grid sequence of {args.search} searched", best, best_score),
         ("fold until theta_m >= 0, then rise", [KICK, FOLD, "...", *RISE], sum(map(closed_loop_fold, seeds))),
     ]
