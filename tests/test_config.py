@@ -187,6 +187,15 @@ BAD_INPUT = [
     (["experiment=hierarchical_standup", "algo.goal_posture=[0.5,0.0]"], "(the goal is a sub-goal)"),
     (["experiment=hierarchical_standup", "algo.servo_ramp_steps=0"], "servo_ramp_steps >= 1"),
     (
+        ["experiment=hierarchical_standup", "algo.demonstration=[[2.0,0.0]]"],
+        "algo.demonstration=[[2.0, 0.0]] is not allowed; sub-goal postures: one angle per joint, each in its list",
+    ),
+    (
+        ["experiment=hierarchical_standup", "algo.demonstration_trials=5"],
+        "algo.demonstration_trials=5 is not allowed; 0 without a demonstration",
+    ),
+    (["experiment=hierarchical_standup_demo", "algo.demonstration_trials=-1"], "demonstration_trials >= 0"),
+    (
         ["experiment=hierarchical_standup", "algo.balance_index=9"],
         "algo.balance_index=9 is not allowed; the observation",
     ),

@@ -96,6 +96,47 @@ def test_greedy_servo_moves_the_joints_towards_the_subgoal():
     assert (learner.mean_action(obs, learner.rbf(obs)) > 0).all()
 
 
+def test_a_demonstration_leads_the_first_training_trials_only():
+    """The first 2 training trials take the demonstrated sub-goals; greedy ones and later ones do not."""
+    demonstration = [[3.0, 0.0], [3.0, -2.6]]
+    learner = make_learner(demonstration=demonstration, demonstration_trials=2)
+    demonstrated = [subgoal_index(learner, posture) for posture in demonstration]
+    learner.q[:, demonstrated] = -1.0  # however low Q rates them
+    env = gym.make("rlcore/StandUp-v0")
+
+    def first_two_subgoals(explore: bool) -> list[int]:
+        obs, _ = env.reset(seed=0)
+        learner.start_episode(explore)
+        chosen = []
+        for _ in range(learner.config.subgoal_steps + 1):
+            obs, *_ = env.step(learner.act(obs, explore))
+            chosen.append(learner.subgoal)
+        return [chosen[0], chosen[-1]]
+
+    assert first_two_subgoals(explore=True) == demonstrated
+    assert first_two_subgoals(explore=False)[0] not in demonstrated  # a greedy episode in between
+    assert first_two_subgoals(explore=True) == demonstrated
+    assert learner.state_dict()["demonstrated_trials"] == 2
+    assert first_two_subgoals(explore=True)[0] not in demonstrated  # the third training trial
+
+
+def test_a_demonstration_bootstraps_the_swing(tmp_path):
+    """20 trials: from scratch the greedy policy stands up from none of the 5 evaluation starts;
+    bootstrapped by 10 demonstrated trials, from at least 3 of them at some evaluation."""
+    best_success_rate = {}
+    for experiment, overrides in (
+        ("hierarchical_standup", []),
+        ("hierarchical_standup_demo", ["algo.demonstration_trials=10"]),
+    ):
+        run_dir = tmp_path / experiment
+        train(run_dir, f"experiment={experiment}", *overrides, "trainer.max_episodes=20", "seed=0")
+        with open(run_dir / "metrics.csv") as f:
+            rates = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/success_rate"]
+        best_success_rate[experiment] = max(rates)
+    assert best_success_rate["hierarchical_standup"] == 0.0
+    assert best_success_rate["hierarchical_standup_demo"] >= 0.6
+
+
 def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
     """The untrained learner falls within a second; within 250 trials its greedy policy gets up.
 

@@ -24,6 +24,13 @@ Seed 002 p.63-66. The task is split in two levels:
   backward replay, 1992), so that a reward found deep in the sequence reaches the sitting start
   within one episode.
 
+  Optionally the learner is bootstrapped by a demonstration (seed 002 p.6-7, learning from
+  demonstration as a bootstrap): in its first ``demonstration_trials`` training trials the
+  upper level follows ``demonstration``, a list of sub-goal postures taken one after the other
+  (the goal posture is still held wherever it is reached; after the list, the upper level
+  chooses as usual). Both levels learn from these trials as from any other: Q-learning is
+  off-policy. Greedy (evaluation) episodes never follow it.
+
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
   achieves it, r_g = exp(-|q - g|^2 / (2 * subgoal_tolerance^2) - theta_m^2 / (2 * balance_tolerance^2))
@@ -80,6 +87,8 @@ class HierarchicalConfig:
     replay_sweeps: int = 1
     epsilon: float = 0.0
     initial_q: float = 1.0
+    demonstration: list[list[float]] = field(default_factory=list)
+    demonstration_trials: int = 0
     # lower level: one actor-critic per sub-goal on a Gaussian RBF grid (rlcore/features.py)
     centres: list[int] = field(default_factory=lambda: [3, 3, 3, 1, 1, 1, 3])
     rbf_low: list[float] = field(default_factory=lambda: [-1.0, 0.0, -2.6, -5.0, -10.0, -10.0, -1.2])
@@ -118,8 +127,7 @@ class HierarchicalConfig:
             require(getattr(self, key) > 0, key, getattr(self, key), f"{key} > 0")
         require(0 <= self.subgoal_reward < 0.5, "subgoal_reward", self.subgoal_reward, "0 <= subgoal_reward < 0.5")
         require(
-            len(self.goal_posture) == len(self.joints)
-            and all(angle in angles for angle, angles in zip(self.goal_posture, self.subgoal_grid, strict=False)),
+            self.on_grid(self.goal_posture),
             "goal_posture",
             list(self.goal_posture),
             "one angle per joint, each in its list of subgoal_grid (the goal is a sub-goal)",
@@ -132,8 +140,32 @@ class HierarchicalConfig:
         )
         require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
         require(self.replay_sweeps >= 0, "replay_sweeps", self.replay_sweeps, "replay_sweeps >= 0")
+        require(
+            all(self.on_grid(posture) for posture in self.demonstration),
+            "demonstration",
+            [list(posture) for posture in self.demonstration],
+            "sub-goal postures: one angle per joint, each in its list of subgoal_grid",
+        )
+        require(
+            self.demonstration_trials >= 0,
+            "demonstration_trials",
+            self.demonstration_trials,
+            "demonstration_trials >= 0",
+        )
+        require(
+            self.demonstration_trials == 0 or bool(self.demonstration),
+            "demonstration_trials",
+            self.demonstration_trials,
+            "0 without a demonstration (set algo.demonstration to the sub-goal postures to follow)",
+        )
         for key in ("servo_gain", "servo_damping"):
             require(getattr(self, key) >= 0, key, getattr(self, key), f"{key} >= 0")
+
+    def on_grid(self, posture: list[float]) -> bool:
+        """One angle per joint, each in that joint's list of ``subgoal_grid``."""
+        return len(posture) == len(self.joints) and all(
+            angle in angles for angle, angles in zip(posture, self.subgoal_grid, strict=False)
+        )
 
 
 class Hierarchical:
@@ -177,7 +209,9 @@ class Hierarchical:
         self.config = config
         self.boxes = StateDiscretizer(config.bins, config.low, config.high)
         self.subgoals = np.array(list(itertools.product(*config.subgoal_grid)), dtype=np.float64)
-        self.goal = int(np.flatnonzero((self.subgoals == np.asarray(config.goal_posture)).all(axis=1))[0])
+        self.goal = self.subgoal_index(config.goal_posture)
+        self.demonstration = [self.subgoal_index(posture) for posture in config.demonstration]
+        self.demonstrated_trials = 0
         self.rbf = RBFFeatures(config.centres, config.rbf_low, config.rbf_high, config.widths, config.normalised)
         n_subgoals, n_features, action_dim = len(self.subgoals), self.rbf.size, action_space.shape[0]
         self.q = np.full((self.boxes.n_states, n_subgoals), config.initial_q)
@@ -187,17 +221,25 @@ class Hierarchical:
         self.joints, self.joint_velocities = list(config.joints), list(config.joint_velocities)
         self._statistics = {"q_error": 0.0, "q_updates": 0, "td_error": 0.0, "steps": 0, "reached": 0}
         self.transitions: list[tuple[int, int, float, int, bool]] = []  # this episode's (s, g, R, s', fall)
-        self.start_episode(explore=True)
+        self.start_episode(explore=False)
+
+    def subgoal_index(self, posture: list[float]) -> int:
+        return int(np.flatnonzero((self.subgoals == np.asarray(posture)).all(axis=1))[0])
 
     # -- the upper level: which sub-goal ----------------------------------------------------------
     def start_episode(self, explore: bool) -> None:
-        """A new episode: replay the last one's sub-goals backwards; the first ``act`` chooses a sub-goal."""
+        """A new episode: replay the last one's sub-goals backwards; the first ``act`` chooses a sub-goal.
+
+        A training episode among the first ``demonstration_trials`` follows the demonstration."""
         for _ in range(self.config.replay_sweeps):
             for transition in reversed(self.transitions):
                 self.q_update(*transition)
         self.transitions = []
         self.subgoal: int | None = None
         self.subgoal_box, self.steps_in_subgoal = 0, 0
+        self.following_demonstration = explore and self.demonstrated_trials < self.config.demonstration_trials
+        self.demonstrated_trials += self.following_demonstration
+        self.demonstration_step = 0
 
     def reached(self, obs: np.ndarray, subgoal: int) -> bool:
         """The posture (theta_m, q) is within the tolerances of the sub-goal's (0, g)."""
@@ -210,6 +252,9 @@ class Hierarchical:
         q = self.q[box]
         if self.reached(obs, self.goal):
             self.subgoal = self.goal
+        elif self.following_demonstration and self.demonstration_step < len(self.demonstration):
+            self.subgoal = self.demonstration[self.demonstration_step]
+            self.demonstration_step += 1
         elif explore and self.rng.random() < self.config.epsilon:
             self.subgoal = int(self.rng.integers(len(q)))
         elif explore:
@@ -301,6 +346,7 @@ class Hierarchical:
             "actor_weights": self.actor_weights.copy(),
             "rng": self.rng.bit_generator.state,
             "transitions": list(self.transitions),
+            "demonstrated_trials": self.demonstrated_trials,
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -309,3 +355,4 @@ class Hierarchical:
         self.actor_weights = state["actor_weights"].copy()
         self.rng.bit_generator.state = state["rng"]
         self.transitions = list(state["transitions"])
+        self.demonstrated_trials = state.get("demonstrated_trials", 0)  # absent: written before demonstrations
