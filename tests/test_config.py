@@ -43,6 +43,7 @@ VALID = [
     ["experiment=actor_critic_cartpole"],
     ["algo=actor_critic"],
     ["experiment=hierarchical_standup"],
+    ["experiment=hierarchical_standup_demo"],
     ["experiment=cmaes_standup"],
     ["experiment=nfqca_standup"],
     ["algo=nfqca", "env=standup"],
