@@ -25,13 +25,9 @@ def test_subgoals_are_the_grid_of_joint_postures():
     assert tuple(learner.subgoals[learner.goal]) == (0.0, 0.0)
 
 
-def subgoal_index(learner: Hierarchical, posture) -> int:
-    return int(np.flatnonzero((learner.subgoals == posture).all(axis=1))[0])
-
-
 def test_upper_reward_goal_subgoal_and_elsewhere():
     learner = make_learner()
-    learner.subgoal = subgoal_index(learner, (1.6, -0.5))
+    learner.subgoal = learner.subgoal_index((1.6, -0.5))
     upright = np.zeros(7)
     assert learner.upper_reward(upright, height=0.95) == 1.0  # the final goal: upright, balanced
     crouch = np.zeros(7)
@@ -60,7 +56,7 @@ def test_the_servo_reference_ramps_to_the_subgoal():
     start = np.zeros(7)
     start[1], start[2] = 2.9, -2.0
     learner.choose_subgoal(start, explore=False)
-    learner.subgoal = subgoal_index(learner, (3.0, 0.0))
+    learner.subgoal = learner.subgoal_index((3.0, 0.0))
     learner.steps_in_subgoal = 1
     np.testing.assert_allclose(learner.servo_reference(), [2.925, -1.5])
     learner.steps_in_subgoal = 6
@@ -92,7 +88,7 @@ def test_greedy_servo_moves_the_joints_towards_the_subgoal():
     obs = np.zeros(7)
     obs[1], obs[2] = 1.0, -2.0  # hip below, knee below the sub-goal (3, 0): both torques positive
     learner.choose_subgoal(obs, explore=False)
-    learner.subgoal, learner.steps_in_subgoal = subgoal_index(learner, (3.0, 0.0)), 1
+    learner.subgoal, learner.steps_in_subgoal = learner.subgoal_index((3.0, 0.0)), 1
     assert (learner.mean_action(obs, learner.rbf(obs)) > 0).all()
 
 
@@ -100,7 +96,7 @@ def test_a_demonstration_leads_the_first_training_trials_only():
     """The first 2 training trials take the demonstrated sub-goals; greedy ones and later ones do not."""
     demonstration = [[3.0, 0.0], [3.0, -2.6]]
     learner = make_learner(demonstration=demonstration, demonstration_trials=2)
-    demonstrated = [subgoal_index(learner, posture) for posture in demonstration]
+    demonstrated = [learner.subgoal_index(posture) for posture in demonstration]
     learner.q[:, demonstrated] = -1.0  # however low Q rates them
     env = gym.make("rlcore/StandUp-v0")
 

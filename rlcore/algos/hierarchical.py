@@ -224,6 +224,7 @@ class Hierarchical:
         self.start_episode(explore=False)
 
     def subgoal_index(self, posture: list[float]) -> int:
+        """The index of a posture of the grid in ``subgoals``."""
         return int(np.flatnonzero((self.subgoals == np.asarray(posture)).all(axis=1))[0])
 
     # -- the upper level: which sub-goal ----------------------------------------------------------
