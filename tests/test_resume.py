@@ -38,9 +38,19 @@ def iterations_in_checkpoint(run_dir: Path) -> int:
 def interrupt_after(
     run_dir: Path, iterations: int, sig: signal.Signals, overrides: list[str] = SHORT_RUN
 ) -> subprocess.CompletedProcess:
-    """Start a run in ``run_dir``, send ``sig`` once ``iterations`` are checkpointed, wait for the end."""
+    """Start a run in ``run_dir``, send ``sig`` once ``iterations`` are checkpointed, wait for the end.
+
+    The run gets SIGINT's default disposition, as a command typed at a terminal has: a shell
+    without job control starts background commands (``make test &``) with SIGINT ignored, and
+    the child would inherit that.
+    """
     process = subprocess.Popen(
-        train_command(run_dir, *overrides), cwd=ROOT, stderr=subprocess.PIPE, text=True, start_new_session=True
+        train_command(run_dir, *overrides),
+        cwd=ROOT,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.time() + 120
     while iterations_in_checkpoint(run_dir) < iterations and time.time() < deadline and process.poll() is None:
@@ -65,11 +75,12 @@ def test_same_seed_gives_identical_results(uninterrupted, tmp_path):
     assert scalars(uninterrupted)["eval/mean_reward"] == scalars(again)["eval/mean_reward"]
 
 
-def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path):
+@pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill-9", "ctrl-c"])
+def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path, sig):
     run_dir = tmp_path / "killed"
-    interrupt_after(run_dir, 3, signal.SIGKILL)
+    interrupt_after(run_dir, 3, sig)
     reached = iterations_in_checkpoint(run_dir)
-    assert 3 <= reached < 8, "the run should have been killed part-way"
+    assert 3 <= reached < 8, "the run should have been stopped part-way"
     assert not (run_dir / "summary.json").exists()
 
     resumed = train(run_dir, *SHORT_RUN)
