@@ -16,6 +16,9 @@ import numpy as np
 
 SERVO_GAIN, SERVO_DAMPING = 10.0, 0.3
 JOINTS, JOINT_VELOCITIES, THETA_M = slice(1, 3), slice(4, 6), 6  # observation indices
+# (hip, knee) targets found by search: kick the knee straight with the hip flexed (rolling back
+# on the seat), fold the knee (rolling forward onto the foot), rise; then hold (0, 0) upright
+SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
 
 
 def servo_action(obs: np.ndarray, reference) -> np.ndarray:

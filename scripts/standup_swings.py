@@ -29,21 +29,22 @@ import gymnasium as gym
 import numpy as np
 
 import envs  # noqa: F401
-from envs.standup_swing import THETA_M, ramped_servo_sequence
+from envs.standup_swing import SWING, THETA_M, ramped_servo_sequence
 from rlcore.algos.hierarchical import HierarchicalConfig
 from rlcore.provenance import ROOT, provenance
 
-SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
 GRID_SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (1.6, -0.5), (1.6, -0.5)]
 GRID = list(itertools.product(*HierarchicalConfig().subgoal_grid))  # the learner's 12 sub-goals
 KICK, FOLD, RISE = (3.0, 0.0), (3.0, -2.6), [(3.0, -1.6), (1.6, -0.5)]
 UPRIGHT = [(0.0, 0.0)] * 40
 
 
+ENV = gym.make("rlcore/StandUp-v0")  # one env for every episode: reset(seed=...) restarts it
+
+
 def started_env(start_seed: int) -> gym.Env:
-    env = gym.make("rlcore/StandUp-v0")
-    env.reset(seed=start_seed)
-    return env
+    ENV.reset(seed=start_seed)
+    return ENV
 
 
 def ends_standing(env: gym.Env, targets: Sequence) -> bool:

@@ -11,7 +11,7 @@ from gymnasium.utils.env_checker import check_env
 
 import envs  # noqa: F401
 from envs.standup import STANDING_HEIGHT
-from envs.standup_swing import ramped_servo_sequence, servo_action
+from envs.standup_swing import SWING, ramped_servo_sequence, servo_action
 
 
 def make(**kwargs) -> gym.Env:
@@ -123,8 +123,7 @@ def test_a_swing_of_the_legs_stands_up():
     """With momentum it can: kick the knee straight, fold into a crouch on the foot, rise (found by search)."""
     env = make()
     env.reset(seed=0)
-    swing = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
-    steps, terminated, info = ramped_servo_sequence(env, swing + [(0.0, 0.0)] * 40)
+    steps, terminated, info = ramped_servo_sequence(env, SWING + [(0.0, 0.0)] * 40)
     assert steps == 250 and not terminated and info["is_success"]
 
 
@@ -132,7 +131,7 @@ def test_the_swing_without_the_kick_stays_down():
     """The same sequence without the kick has no momentum: it does not stand up."""
     env = make()
     env.reset(seed=0)
-    no_kick = [(3.0, -2.6), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
+    no_kick = [(3.0, -2.6)] + SWING[1:]  # the kick (3, 0) replaced by the fold
     _, _, info = ramped_servo_sequence(env, no_kick + [(0.0, 0.0)] * 40)
     assert not info["is_success"]
 
