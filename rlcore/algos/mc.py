@@ -100,7 +100,7 @@ class MonteCarlo(TabularLearner):
         for state, action, reward in reversed(self.episode):
             episode_return = reward + self.config.gamma * episode_return
             self.visits[state, action] += 1
-            self.step_towards(state, action, episode_return, self.step_size(state, action))
+            self.step_towards(state, action, episode_return, self.alpha(state, action))
             self.last_update[state, action] = self.episodes_learned
         self.episodes_learned += 1
         self.episode = []
@@ -112,8 +112,8 @@ class MonteCarlo(TabularLearner):
         self.last_next_state = None
         return {**self.losses(), "epsilon": self.epsilon}
 
-    def step_size(self, state: int, action: int) -> float:
-        """alpha for this visit of (s, a), which N(s, a) counts already."""
+    def alpha(self, state: int, action: int) -> float:
+        """The step size alpha for this visit of (s, a) under ``step_size`` (N(s, a) counts the visit already)."""
         config, visits = self.config, self.visits[state, action]
         if config.step_size == "sample_average":
             return 1.0 / visits
