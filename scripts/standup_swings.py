@@ -27,13 +27,16 @@ from collections.abc import Sequence
 
 import gymnasium as gym
 import numpy as np
+from omegaconf import OmegaConf
 
 import envs  # noqa: F401
 from envs.standup_swing import SWING, THETA_M, ramped_servo_sequence
 from rlcore.algos.hierarchical import HierarchicalConfig
 from rlcore.provenance import ROOT, provenance
 
-GRID_SWING = [(3.0, 0.0), (3.0, -2.6), (3.0, -2.6), (3.0, -1.6), (1.6, -0.5), (1.6, -0.5)]
+# the demonstration of experiment=hierarchical_standup_demo without its final target, upright
+DEMONSTRATION = OmegaConf.load(ROOT / "configs" / "experiment" / "hierarchical_standup_demo.yaml").algo.demonstration
+GRID_SWING = [tuple(float(angle) for angle in posture) for posture in DEMONSTRATION[:-1]]
 GRID = list(itertools.product(*HierarchicalConfig().subgoal_grid))  # the learner's 12 sub-goals
 KICK, FOLD, RISE = (3.0, 0.0), (3.0, -2.6), [(3.0, -1.6), (1.6, -0.5)]
 UPRIGHT = [(0.0, 0.0)] * 40
