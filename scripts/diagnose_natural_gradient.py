@@ -29,7 +29,8 @@ import gymnasium as gym
 import numpy as np
 
 import envs  # noqa: F401  (registers rlcore/CartPole-v0)
-from rlcore.algos.enac import enac_gradient, fisher_natural_gradient
+from rlcore.algos.enac import enac_gradient
+from rlcore.algos.npg import fisher_natural_gradient
 from rlcore.algos.reinforce import reinforce_gradient
 from rlcore.likelihood import score_vectors
 from rlcore.provenance import ROOT, provenance

@@ -144,7 +144,7 @@ BAD_INPUT = [
     (["algo=fd", "env.actions=discrete"], "algo=fd needs continuous actions"),
     (["algo=reinforce", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),
     (["algo=enac", "algo.exploration=ou"], "algo.exploration='ou' is not allowed; one of ['gaussian', 'sde']"),
-    (["algo=enac", "algo.estimator=svd"], "algo.estimator='svd' is not allowed; one of ['regression', 'fisher']"),
+    (["algo=enac", "algo.estimator=fisher"], "unknown key 'algo.estimator'; allowed keys: policy, hidden"),
     (["algo=npg", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
     (["trainer.rollout_workers=0"], "trainer.rollout_workers=0 is not allowed; rollout_workers >= 1"),
     (

@@ -104,7 +104,8 @@ def test_score_vector_matches_the_closed_form_of_the_1d_linear_controller():
 @pytest.mark.parametrize("estimator", ["reinforce", "enac", "fisher"])
 def test_likelihood_ratio_updates_ascend_j(estimator):
     """J(theta) = -sum_t (a_t - 2 s_t)^2 is largest at theta = 2: from theta = 0 every estimate points up."""
-    from rlcore.algos.enac import enac_gradient, fisher_natural_gradient
+    from rlcore.algos.enac import enac_gradient
+    from rlcore.algos.npg import fisher_natural_gradient
     from rlcore.algos.reinforce import reinforce_gradient
     from rlcore.likelihood import score_vectors
 

@@ -12,4 +12,3 @@ exploration: sde        # sde (state-dependent, redrawn per episode) | gaussian 
 sigma0: 1.0             # initial exploration std: of each entry of Theta_e (sde), in action units (gaussian)
 step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
 learn_sigma: true       # adapt sigma along the gradient too
-estimator: regression   # regression (eNAC) | fisher (Kakade's NPG)

@@ -1,4 +1,4 @@
-# Natural policy gradient with an estimated Fisher matrix (Kakade 2001). See rlcore/algos/enac.py.
+# Natural policy gradient with an estimated Fisher matrix (Kakade 2001). See rlcore/algos/npg.py.
 defaults:
   - /schema/algo/npg@_here_
   - _self_
@@ -12,4 +12,3 @@ exploration: sde        # sde (state-dependent, redrawn per episode) | gaussian 
 sigma0: 1.0             # initial exploration std: of each entry of Theta_e (sde), in action units (gaussian)
 step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
 learn_sigma: true       # adapt sigma along the gradient too
-estimator: fisher       # regression (eNAC) | fisher (Kakade's NPG)

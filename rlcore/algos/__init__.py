@@ -2,13 +2,14 @@
 
 from rlcore.algos.actor_critic import ActorCritic, ActorCriticConfig
 from rlcore.algos.cmaes import CMAES, CMAESConfig
-from rlcore.algos.enac import ENAC, ENACConfig, NPGConfig
+from rlcore.algos.enac import ENAC, ENACConfig
 from rlcore.algos.fd import FD, FDConfig
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 from rlcore.algos.lspi import LSPI, LSPIConfig
 from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
 from rlcore.algos.nfq import NFQ, NFQConfig
 from rlcore.algos.nfqca import NFQCA, NFQCAConfig
+from rlcore.algos.npg import NPG, NPGConfig
 from rlcore.algos.pgpe import PGPE, PGPEConfig
 from rlcore.algos.policy_iteration import PolicyIteration, PolicyIterationConfig
 from rlcore.algos.power import PoWER, PoWERConfig
@@ -32,7 +33,7 @@ ALGORITHMS = {
     "cmaes": (CMAES, CMAESConfig),
     "reinforce": (Reinforce, ReinforceConfig),
     "enac": (ENAC, ENACConfig),
-    "npg": (ENAC, NPGConfig),
+    "npg": (NPG, NPGConfig),
     "hierarchical": (Hierarchical, HierarchicalConfig),
     "power": (PoWER, PoWERConfig),
 }
