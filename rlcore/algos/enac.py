@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rlcore.algos.likelihood_ratio import LikelihoodRatioConfig, LikelihoodRatioMethod
+from rlcore.algos.likelihood_ratio import LikelihoodRatioMethod, NaturalGradientConfig
 
 
 def enac_gradient(psi: np.ndarray, returns: np.ndarray) -> np.ndarray:
@@ -35,10 +35,8 @@ def enac_gradient(psi: np.ndarray, returns: np.ndarray) -> np.ndarray:
 
 
 @dataclass
-class ENACConfig(LikelihoodRatioConfig):
+class ENACConfig(NaturalGradientConfig):
     name: str = "enac"
-    exploration: str = "sde"
-    sigma0: float = 1.0
 
 
 class ENAC(LikelihoodRatioMethod):

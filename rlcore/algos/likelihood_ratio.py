@@ -35,6 +35,15 @@ class LikelihoodRatioConfig(PolicySearchConfig):
         require(self.step_size > 0, "step_size", self.step_size, "step_size > 0")
 
 
+@dataclass
+class NaturalGradientConfig(LikelihoodRatioConfig):
+    """eNAC's and NPG's defaults: state-dependent exploration, under which the natural gradient of
+    a linear policy is well conditioned (rlcore/algos/enac.py)."""
+
+    exploration: str = "sde"
+    sigma0: float = 1.0
+
+
 class LikelihoodRatioMethod:
     """Rolls out the Gaussian policy and steps along ``self.gradient(psi, returns)``."""
 

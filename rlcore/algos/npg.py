@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from rlcore.algos.likelihood_ratio import LikelihoodRatioConfig, LikelihoodRatioMethod
+from rlcore.algos.likelihood_ratio import LikelihoodRatioMethod, NaturalGradientConfig
 from rlcore.algos.reinforce import reinforce_gradient
 
 
@@ -28,10 +28,8 @@ def fisher_natural_gradient(psi: np.ndarray, returns: np.ndarray, regularization
 
 
 @dataclass
-class NPGConfig(LikelihoodRatioConfig):
+class NPGConfig(NaturalGradientConfig):
     name: str = "npg"
-    exploration: str = "sde"
-    sigma0: float = 1.0
 
 
 class NPG(LikelihoodRatioMethod):
