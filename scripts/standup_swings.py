@@ -3,13 +3,15 @@
     python scripts/standup_swings.py [--starts 25] [--search 250]
 
 The hierarchical learner's evaluation asks its greedy policy to stand up from all 5 of its start
-states at once. This measures what simple policies of its sub-goals (the 12 (hip, knee) targets
-of configs/algo/hierarchical.yaml, 8 steps each, the servo's reference ramped in 4) achieve, from
+states at once. This measures what simple policies of its sub-goals (the 20 (hip, knee) targets
+of experiment=hierarchical_standup_demo, 8 steps each, the servo's reference ramped in 4, its
+damping the preset's) achieve, from
 ``--starts`` seeded starts (seeds 1000, 1001, ...):
 
-* the swing of the env tests (``SWING``; two of its targets are off the grid);
+* the demonstration of ``experiment=hierarchical_standup_demo`` (the swing of the env tests,
+  ``SWING``);
 * the best grid sequence of 6 targets found by a local search (``--search`` candidates, each 1-2
-  targets of the best so far replaced at random, seed 0), starting from the grid's nearest swing;
+  targets of the best so far replaced at random, seed 0), starting from the demonstration;
 * a fold held until theta_m >= 0, the centre of mass over the foot (a closed loop on one of the
   upper level's box dimensions): the kick, the fold repeated in 8-step blocks (at most 6), then
   the rise.
@@ -30,15 +32,14 @@ import numpy as np
 from omegaconf import OmegaConf
 
 import envs  # noqa: F401
-from envs.standup_swing import SWING, THETA_M, ramped_servo_sequence
-from rlcore.algos.hierarchical import HierarchicalConfig
+from envs.standup_swing import THETA_M, ramped_servo_sequence
 from rlcore.provenance import ROOT, provenance
 
-# the demonstration of experiment=hierarchical_standup_demo without its final target, upright
-DEMONSTRATION = OmegaConf.load(ROOT / "configs" / "experiment" / "hierarchical_standup_demo.yaml").algo.demonstration
-GRID_SWING = [tuple(float(angle) for angle in posture) for posture in DEMONSTRATION[:-1]]
-GRID = list(itertools.product(*HierarchicalConfig().subgoal_grid))  # the learner's 12 sub-goals
-KICK, FOLD, RISE = (3.0, 0.0), (3.0, -2.6), [(3.0, -1.6), (1.6, -0.5)]
+# the demonstration of experiment=hierarchical_standup_demo without its final target, upright, and its sub-goals
+PRESET = OmegaConf.load(ROOT / "configs" / "experiment" / "hierarchical_standup_demo.yaml").algo
+SWING = [tuple(float(angle) for angle in posture) for posture in PRESET.demonstration[:-1]]
+GRID, DAMPING = list(itertools.product(*PRESET.subgoal_grid)), PRESET.servo_damping
+KICK, FOLD, RISE = (3.0, 0.0), (3.0, -2.6), [(3.0, -1.6), (2.6, -1.0), (1.6, -0.5)]
 UPRIGHT = [(0.0, 0.0)] * 40
 
 
@@ -52,7 +53,7 @@ def started_env(start_seed: int) -> gym.Env:
 
 def ends_standing(env: gym.Env, targets: Sequence) -> bool:
     """The targets, then upright: does the episode end in the env's success?"""
-    return bool(ramped_servo_sequence(env, list(targets) + UPRIGHT)[2].get("is_success"))
+    return bool(ramped_servo_sequence(env, list(targets) + UPRIGHT, damping=DAMPING)[2].get("is_success"))
 
 
 def starts_stood_up(seeds: list[int], targets: Sequence) -> int:
@@ -61,11 +62,11 @@ def starts_stood_up(seeds: list[int], targets: Sequence) -> int:
 
 def closed_loop_fold(start_seed: int) -> bool:
     env = started_env(start_seed)
-    _, terminated, _ = ramped_servo_sequence(env, [KICK])
+    _, terminated, _ = ramped_servo_sequence(env, [KICK], damping=DAMPING)
     for _ in range(6):
         if terminated or env.unwrapped._observation()[THETA_M] >= 0:
             break
-        _, terminated, _ = ramped_servo_sequence(env, [FOLD])
+        _, terminated, _ = ramped_servo_sequence(env, [FOLD], damping=DAMPING)
     return not terminated and ends_standing(env, RISE)
 
 
@@ -88,11 +89,10 @@ def main() -> None:
     parser.add_argument("--search", type=int, default=250, help="candidates of the local search")
     args = parser.parse_args()
     seeds = list(range(1000, 1000 + args.starts))
-    grid_swing_score = starts_stood_up(seeds, GRID_SWING)
-    best, best_score = local_search(seeds, args.search, GRID_SWING, grid_swing_score)
+    swing_score = starts_stood_up(seeds, SWING)
+    best, best_score = local_search(seeds, args.search, SWING, swing_score)
     rows = [
-        ("the env tests' swing", SWING, starts_stood_up(seeds, SWING)),
-        ("the grid's nearest swing", GRID_SWING, grid_swing_score),
+        ("the demonstration", SWING, swing_score),
         (f"best grid sequence of {args.search} searched", best, best_score),
         ("fold until theta_m >= 0, then rise", [KICK, FOLD, "...", *RISE], sum(map(closed_loop_fold, seeds))),
     ]

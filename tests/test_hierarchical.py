@@ -6,9 +6,12 @@ import csv
 
 import gymnasium as gym
 import numpy as np
+from omegaconf import OmegaConf
 
 import envs  # noqa: F401
+from envs.standup_swing import SWING
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
+from rlcore.provenance import ROOT
 
 from .conftest import train
 
@@ -114,6 +117,14 @@ def test_a_demonstration_leads_the_first_training_trials_only():
     assert first_two_subgoals(explore=True) == demonstrated
     assert learner.state_dict()["demonstrated_trials"] == 2
     assert first_two_subgoals(explore=True)[0] not in demonstrated  # the third training trial
+
+
+def test_the_demonstration_is_the_swing_of_the_env_tests_then_upright():
+    preset = OmegaConf.load(ROOT / "configs" / "experiment" / "hierarchical_standup_demo.yaml")
+    demonstration = preset.algo.demonstration
+    assert [tuple(posture) for posture in demonstration] == [*SWING, (0.0, 0.0)]
+    grid = HierarchicalConfig(subgoal_grid=OmegaConf.to_object(preset.algo.subgoal_grid))
+    assert all(grid.on_grid(list(posture)) for posture in SWING)  # every target one of the sub-goals
 
 
 def test_a_demonstration_bootstraps_the_swing(tmp_path):
