@@ -4,26 +4,33 @@
 
 Each seed runs as its own ``train.py`` process (one at a time by default, so wall times are not
 distorted by a neighbour) in ``runs/bench/<name>/seed<k>``; a seed whose run already has a
-``summary.json`` is not run again. The table -- median and IQR of ``episodes_to_solve`` over the
-solved seeds, the success rate, median wall time -- goes to ``benchmarks/<name>.{json,md}`` with
-the commit and machine.
+``summary.json`` written at the same (clean) commit is not run again, and an interrupted one
+resumes from its checkpoint; a run of other code starts afresh. The table -- median and IQR of
+``episodes_to_solve`` over the solved seeds, the success rate, median wall time -- goes to
+``benchmarks/<name>.{json,md}`` with the commit and machine.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from rlcore.provenance import ROOT, median_iqr, provenance
+from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
 
-def run_seed(overrides: list[str], run_dir: Path, seed: int) -> dict:
-    summary_path = run_dir / "summary.json"
-    if not summary_path.exists():
+def run_seed(overrides: list[str], run_dir: Path, seed: int, commit: str) -> dict:
+    summary_path, commit_path = run_dir / "summary.json", run_dir / "bench_commit"
+    same_code = commit_path.exists() and commit_path.read_text() == commit and not commit.endswith("-dirty")
+    if not (summary_path.exists() and same_code):
+        if not same_code:  # a run (or checkpoint) of other code is started afresh; one of this code resumes
+            shutil.rmtree(run_dir, ignore_errors=True)
+            run_dir.mkdir(parents=True)
+            commit_path.write_text(commit)
         command = [sys.executable, str(ROOT / "train.py"), f"hydra.run.dir={run_dir}", f"seed={seed}"]
         command += ["trainer.progress=false", *overrides]
         result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
@@ -45,10 +52,10 @@ def main() -> None:
     parser.add_argument("overrides", nargs="*", help="train.py overrides, e.g. algo=nfq env.actions=discrete")
     args = parser.parse_args()
     name = args.name or "_".join(o.replace("=", "-").replace("/", "-") for o in args.overrides) or "default"
-    runs = ROOT / "runs" / "bench" / name
+    runs, commit = ROOT / "runs" / "bench" / name, git_commit()
 
     with ThreadPoolExecutor(args.jobs) as pool:
-        summaries = list(pool.map(lambda s: run_seed(args.overrides, runs / f"seed{s}", s), range(args.seeds)))
+        summaries = list(pool.map(lambda s: run_seed(args.overrides, runs / f"seed{s}", s, commit), range(args.seeds)))
 
     solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
     median, q25, q75 = median_iqr(solved)
