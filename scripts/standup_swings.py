@@ -108,7 +108,8 @@ def main() -> None:
         "",
         f"commit {result['commit']}, {result['date']}, {result['machine']}",
         "",
-        f"{args.starts} start states (seeds 1000-{999 + args.starts}); targets (hip, knee), 8 steps each, then (0, 0).",
+        f"{args.starts} start states (seeds 1000-{999 + args.starts}); targets (hip, knee), 8 steps each, then (0, 0);"
+        f" servo damping {DAMPING}.",
         "",
         "| swing | targets | stands up from | p^5 (one evaluation of 5 starts) |",
         "|---|---|---|---|",

@@ -129,7 +129,7 @@ def test_the_demonstration_is_the_swing_of_the_env_tests_then_upright():
 
 def test_a_demonstration_bootstraps_the_swing(tmp_path):
     """20 trials: from scratch the greedy policy stands up from none of the 5 evaluation starts;
-    bootstrapped by 10 demonstrated trials, from at least 3 of them at some evaluation."""
+    bootstrapped by 10 demonstrated trials, it stands up from all 5 at some evaluation (solved)."""
     best_success_rate = {}
     for experiment, overrides in (
         ("hierarchical_standup", []),
@@ -141,7 +141,7 @@ def test_a_demonstration_bootstraps_the_swing(tmp_path):
             rates = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/success_rate"]
         best_success_rate[experiment] = max(rates)
     assert best_success_rate["hierarchical_standup"] == 0.0
-    assert best_success_rate["hierarchical_standup_demo"] >= 0.6
+    assert best_success_rate["hierarchical_standup_demo"] == 1.0
 
 
 def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
