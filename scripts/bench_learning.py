@@ -62,6 +62,7 @@ def main() -> None:
     wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
     result = {
         **provenance(),
+        "commit": commit,  # the code the runs ran, whatever was edited while they did
         "name": name,
         "overrides": args.overrides,
         "seeds": args.seeds,
