@@ -59,9 +59,12 @@ def load_experiment(run_dir: Path):
 
 
 def greedy_policy(algo):
-    """obs -> action for one episode; call again for the next episode (a DMP restarts its clock)."""
+    """obs -> action for one episode; call again for the next episode (a DMP restarts its clock,
+    a learner with per-episode state starts its episode, as in the trainer)."""
     if hasattr(algo, "ask"):
         return algo.layout.policy(algo.greedy_parameters())
+    if hasattr(algo, "start_episode"):
+        algo.start_episode(explore=False)
     return lambda obs: algo.act(obs, explore=False)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import subprocess
@@ -32,6 +33,23 @@ def train(run_dir: Path, *overrides: str, check: bool = True) -> subprocess.Comp
 
 def read_summary(run_dir: Path) -> dict:
     return json.loads((run_dir / "summary.json").read_text())
+
+
+def _load_evaluate_script():
+    spec = importlib.util.spec_from_file_location("evaluate_script", ROOT / "scripts" / "evaluate.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    return script
+
+
+evaluate_script = _load_evaluate_script()  # scripts/evaluate.py as a module
+
+
+def evaluate(*argv: str) -> dict:
+    """``python scripts/evaluate.py *argv``, in this process; returns its evaluation.json."""
+    args = evaluate_script.parse_args(list(argv))
+    evaluate_script.evaluate(args.run_dir, args.episodes, args.video == "true")
+    return json.loads((args.run_dir / "evaluation" / "evaluation.json").read_text())
 
 
 @pytest.fixture

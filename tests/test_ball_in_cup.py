@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
-import json
-
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -19,11 +16,7 @@ from rlcore.dmp import DynamicMotorPrimitives
 from rlcore.likelihood import score_vectors
 from rlcore.rollout import Episode, Rollouts, RolloutTask
 
-from .conftest import ROOT, read_summary, train
-
-_spec = importlib.util.spec_from_file_location("evaluate_script", ROOT / "scripts" / "evaluate.py")
-evaluate_script = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(evaluate_script)
+from .conftest import evaluate, evaluate_script, read_summary, train
 
 
 def make(**kwargs) -> gym.Env:
@@ -139,18 +132,14 @@ def test_power_catches_the_ball_and_evaluate_replays_it(run_dir):
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"not caught within 40 rollouts: {summary}"
     assert summary["final_eval_return"] > 0.78  # the ball passed the rim inside the cup's walls
-    args = evaluate_script.parse_args([f"run_dir={run_dir}", "episodes=1", "video=false"])
-    evaluate_script.evaluate(args.run_dir, args.episodes, args.video == "true")
-    evaluation = json.loads((run_dir / "evaluation" / "evaluation.json").read_text())
+    evaluation = evaluate(f"run_dir={run_dir}", "episodes=1", "video=false")
     assert evaluation["success_rate"] == 1.0 and evaluation["video"] is None
     assert evaluation["mean_return"] == pytest.approx(summary["final_eval_return"])
 
 
 def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
     train(run_dir, "algo=cmaes", "seed=0", "trainer.max_episodes=8", "trainer.rollout_workers=1")
-    args = evaluate_script.parse_args(["--run-dir", str(run_dir), "--episodes", "5"])
-    evaluate_script.evaluate(args.run_dir, args.episodes, args.video == "true")
-    evaluation = json.loads((run_dir / "evaluation" / "evaluation.json").read_text())
+    evaluation = evaluate("--run-dir", str(run_dir), "--episodes", "5")
     assert evaluation["episodes"] == 5 and len(evaluation["results"]) == 5
     # the trainer's last evaluation, replayed from the checkpoint: the same start states and returns
     assert evaluation["mean_return"] == pytest.approx(read_summary(run_dir)["final_eval_return"], rel=1e-5)

@@ -6,6 +6,7 @@ import csv
 
 import gymnasium as gym
 import numpy as np
+import pytest
 from omegaconf import OmegaConf
 
 import envs  # noqa: F401
@@ -13,7 +14,7 @@ from envs.standup_swing import SWING
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 from rlcore.provenance import ROOT
 
-from .conftest import train
+from .conftest import evaluate, read_summary, train
 
 
 def make_learner(**overrides) -> Hierarchical:
@@ -142,6 +143,17 @@ def test_a_demonstration_bootstraps_the_swing(tmp_path):
         best_success_rate[experiment] = max(rates)
     assert best_success_rate["hierarchical_standup"] == 0.0
     assert best_success_rate["hierarchical_standup_demo"] == 1.0
+
+
+def test_evaluate_replays_the_final_evaluation_of_the_demonstrated_learner(run_dir):
+    """scripts/evaluate.py starts every greedy episode as the trainer does (a fresh first sub-goal):
+    from the checkpoint of a solved run, the same 5 successes and returns."""
+    train(run_dir, "experiment=hierarchical_standup_demo", "trainer.max_episodes=10", "seed=0")
+    summary = read_summary(run_dir)
+    assert summary["episodes_to_solve"] == 10, summary
+    evaluation = evaluate(f"run_dir={run_dir}", "episodes=5", "video=false")
+    assert evaluation["success_rate"] == 1.0
+    assert evaluation["mean_return"] == pytest.approx(summary["final_eval_return"], rel=1e-6)
 
 
 def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
