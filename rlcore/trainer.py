@@ -25,7 +25,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rlcore.algos.base import Algorithm, check_finite_losses
+from rlcore.algos.base import Algorithm, begin_episode, check_finite_losses
 from rlcore.algos.episodic import EpisodicAlgorithm
 from rlcore.errors import TrainingDiverged, require
 from rlcore.logger import RunLogger
@@ -172,8 +172,7 @@ class Trainer:
 
     def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> tuple[float, int, bool]:
         obs, _ = env.reset(seed=seed)
-        if hasattr(self.algo, "start_episode"):  # a learner that keeps per-episode state (hierarchical)
-            self.algo.start_episode(explore)
+        begin_episode(self.algo, explore)
         episode_return, length = 0.0, 0
         while True:
             action = self.algo.act(obs, explore)

@@ -37,6 +37,7 @@ from torch.utils.tensorboard import SummaryWriter  # noqa: E402
 
 import envs  # noqa: E402
 from rlcore.algos import ALGORITHMS  # noqa: E402
+from rlcore.algos.base import begin_episode  # noqa: E402
 from rlcore.config import ENVIRONMENTS, TrainConfig, validate  # noqa: E402
 from rlcore.errors import ConfigError  # noqa: E402
 from rlcore.run import build  # noqa: E402
@@ -63,8 +64,7 @@ def greedy_policy(algo):
     a learner with per-episode state starts its episode, as in the trainer)."""
     if hasattr(algo, "ask"):
         return algo.layout.policy(algo.greedy_parameters())
-    if hasattr(algo, "start_episode"):
-        algo.start_episode(explore=False)
+    begin_episode(algo, explore=False)
     return lambda obs: algo.act(obs, explore=False)
 
 

@@ -3,9 +3,10 @@
 The trainer drives a learner like this (one *iteration*)::
 
     for each of trainer.episodes_per_iteration episodes:
+        begin_episode(algo, explore=True)
         a = algo.act(s, explore=True); step the env; algo.observe(s, a, r, s', terminated)
     losses = algo.update()            # logged as train/<name>
-    ... algo.act(s, explore=False)    # greedy evaluation
+    ... begin_episode(algo, explore=False); algo.act(s, explore=False)    # greedy evaluation
 
 ``state_dict()`` holds everything needed to resume: networks, collected data, RNG state.
 """
@@ -19,6 +20,13 @@ import numpy as np
 import torch
 
 from rlcore.errors import TrainingDiverged
+
+
+def begin_episode(algo, explore: bool) -> None:
+    """Tell a learner that keeps per-episode state (an optional ``start_episode(explore)``, as the
+    hierarchical one has) that an episode starts; every caller of ``act`` does this first."""
+    if hasattr(algo, "start_episode"):
+        algo.start_episode(explore)
 
 
 class Algorithm(Protocol):
