@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib.util
 import json
 import os
@@ -35,20 +36,20 @@ def read_summary(run_dir: Path) -> dict:
     return json.loads((run_dir / "summary.json").read_text())
 
 
-def _load_evaluate_script():
+@functools.cache
+def evaluate_script():
+    """scripts/evaluate.py as a module, loaded on first use (it imports torch, tensorboard, PIL)."""
     spec = importlib.util.spec_from_file_location("evaluate_script", ROOT / "scripts" / "evaluate.py")
     script = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(script)
     return script
 
 
-evaluate_script = _load_evaluate_script()  # scripts/evaluate.py as a module
-
-
 def evaluate(*argv: str) -> dict:
     """``python scripts/evaluate.py *argv``, in this process; returns its evaluation.json."""
-    args = evaluate_script.parse_args(list(argv))
-    evaluate_script.evaluate(args.run_dir, args.episodes, args.video == "true")
+    script = evaluate_script()
+    args = script.parse_args(list(argv))
+    script.evaluate(args.run_dir, args.episodes, args.video == "true")
     return json.loads((args.run_dir / "evaluation" / "evaluation.json").read_text())
 
 

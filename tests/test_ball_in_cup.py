@@ -161,7 +161,7 @@ def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
 )
 def test_evaluate_refuses_bad_input_in_one_line(tmp_path, capsys, argv, message):
     with pytest.raises(SystemExit) as exit_info:
-        evaluate_script.parse_args([arg.format(tmp=tmp_path) for arg in argv])
+        evaluate_script().parse_args([arg.format(tmp=tmp_path) for arg in argv])
     assert exit_info.value.code == 2
     assert capsys.readouterr().err == message.format(tmp=tmp_path)
 
