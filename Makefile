@@ -4,6 +4,8 @@ VENV ?= .venv
 PYTHON := $(VENV)/bin/python
 # The CPU build of torch goes in first, so that the project's "torch>=..." installs nothing more.
 TORCH_VERSION ?= 2.13.0
+# The Optuna sweeper declares optuna<3 but runs with today's optuna: installed without its dependencies.
+OPTUNA_SWEEPER_VERSION ?= 1.3.0
 STAMP := $(VENV)/.installed
 
 .PHONY: setup train test lint bench peers bocsi-csato clean
@@ -13,7 +15,8 @@ setup: $(STAMP)
 $(STAMP): pyproject.toml
 	test -x $(PYTHON) || python3 -m venv $(VENV)
 	$(PYTHON) -m pip install --quiet "torch==$(TORCH_VERSION)"
-	$(PYTHON) -m pip install --quiet -e ".[dev]"
+	$(PYTHON) -m pip install --quiet -e ".[dev,sweeps]"
+	$(PYTHON) -m pip install --quiet --no-deps "hydra-optuna-sweeper==$(OPTUNA_SWEEPER_VERSION)"
 	touch $(STAMP)
 
 train: $(STAMP)
@@ -66,9 +69,9 @@ peers: $(STAMP)
 # both cores, then its table and box plot. Rerunning skips the finished runs.
 BOCSI := experiments/bocsi_csato_pole_balancing
 bocsi-csato: $(STAMP)
-	-$(PYTHON) train.py experiment=bocsi_csato $(ARGS)
+	-$(PYTHON) train.py -m experiment=bocsi_csato $(ARGS)
 	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order ql,fd,vp,ng,ea --out $(BOCSI) \
 		--title "Pole balancing: episodes until a good policy, 80 seeds per method"
 
 clean:
-	rm -rf runs .pytest_cache
+	rm -rf runs .pytest_cache build dist

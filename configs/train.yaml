@@ -1,4 +1,4 @@
-# python train.py [algo=nfqca|nfq] [env=cartpole] [experiment=...] [key=value ...]
+# python train.py [algo=nfqca|nfq] [env=cartpole] [experiment=...] [key=value ...]   (--help: the options)
 # _self_ comes before the groups, so that a preset (experiment, hparams_search) can override
 # the values below, the hydra.sweep.dir of a sweep included.
 defaults:
@@ -8,8 +8,10 @@ defaults:
   - env: cartpole
   - trainer: default
   - experiment: null
-  - bocsi_csato: null     # one method of the Bocsi & Csato comparison (experiment=bocsi_csato)
-  - hparams_search: null  # an Optuna sweep, e.g. hparams_search=nfqca_optuna
+  - bocsi_csato: null     # one method of the Bocsi & Csato comparison (-m experiment=bocsi_csato)
+  - hparams_search: null  # an Optuna sweep, e.g. python train.py -m hparams_search=nfqca_optuna
+  - override hydra/job_logging: rlcore  # run messages on the console and in <run dir>/train.log
+  - override hydra/help: rlcore         # python train.py --help
 
 seed: 0
 # what the task function returns, for sweeps: episodes_to_solve (minimise; an unsolved run
@@ -26,4 +28,5 @@ hydra:
     dir: runs/multirun/${now:%Y-%m-%d_%H-%M-%S}
     subdir: ${hydra.job.override_dirname}
   job:
+    name: train  # the log file: <run dir>/train.log
     chdir: false

@@ -1,6 +1,6 @@
 """MuJoCo environments of rlcore, registered with gymnasium on import.
 
-``import envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` and
+``import rlcore.envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` and
 ``gymnasium.make("rlcore/GridWorld-v0", size=..., slip=..., task=...)`` and
 ``gymnasium.make("rlcore/StandUp-v0")`` and ``gymnasium.make("rlcore/BallInCup-v0")`` available.
 """
@@ -17,26 +17,26 @@ if "DISPLAY" not in os.environ:
 # passive checker and order-enforcing wrappers are left off and only TimeLimit remains.
 gym.register(
     id="rlcore/CartPole-v0",
-    entry_point="envs.cartpole:CartPoleEnv",
+    entry_point="rlcore.envs.cartpole:CartPoleEnv",
     max_episode_steps=1000,
     disable_env_checker=True,
     order_enforce=False,
 )
 gym.register(
     id="rlcore/StandUp-v0",
-    entry_point="envs.standup:StandUpEnv",
+    entry_point="rlcore.envs.standup:StandUpEnv",
     max_episode_steps=250,
     disable_env_checker=True,
     order_enforce=False,
 )
 gym.register(
     id="rlcore/BallInCup-v0",
-    entry_point="envs.ball_in_cup:BallInCupEnv",
+    entry_point="rlcore.envs.ball_in_cup:BallInCupEnv",
     max_episode_steps=250,
     disable_env_checker=True,
     order_enforce=False,
 )
-gym.register(id="rlcore/GridWorld-v0", entry_point="envs.gridworld:GridWorldEnv", max_episode_steps=200)
+gym.register(id="rlcore/GridWorld-v0", entry_point="rlcore.envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
 # these render rgb_array frames offscreen
 MUJOCO_ENV_IDS = ("rlcore/CartPole-v0", "rlcore/StandUp-v0", "rlcore/BallInCup-v0")

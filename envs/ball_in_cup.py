@@ -30,7 +30,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from envs.mujoco_env import MujocoEnv
+from rlcore.envs.mujoco_env import MujocoEnv
 
 MODEL_PATH = Path(__file__).parent / "assets" / "ball_in_cup.xml"
 

@@ -1,23 +1,28 @@
-"""Command-line front door: check the whole config before Hydra creates a run directory.
+"""Command-line front door: ``rlcore-train``, ``python -m rlcore`` and ``python train.py``.
 
-``preflight(argv)`` composes the config for the given overrides (every combination, for a
-multirun sweep over lists of values) and validates it. Any problem is printed as one line on
-stderr -- the key, the bad value, what is allowed -- and the process exits with status 2, before
-any run directory or job exists.
+``main()`` first checks the whole config, before Hydra creates a run directory: ``preflight(argv)``
+composes the config for the given overrides (every combination, for a multirun sweep over lists
+of values) and validates it. Any problem is printed as one line on stderr -- the key, the bad
+value, what is allowed -- and the process exits with status 2, before any run directory or job
+exists. Then Hydra runs the job (or the sweep's jobs) in ``run_job``.
 """
 
 from __future__ import annotations
 
+import contextlib
 import itertools
+import logging
 import math
 import re
 import shutil
 import sys
 from pathlib import Path
 
+import hydra
 from hydra import compose, initialize_config_dir
 from hydra._internal.utils import get_args_parser
 from hydra.core.global_hydra import GlobalHydra
+from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import IntervalSweep, RangeSweep
 from hydra.errors import HydraException, MissingConfigException
@@ -25,17 +30,19 @@ from hydra.types import RunMode
 from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
+import rlcore.configs
 from rlcore.config import register_schemas, validate
-from rlcore.errors import ConfigError, TrainingDiverged, UnknownKeyError
-from rlcore.run import build
+from rlcore.errors import BadInput, ConfigError, TrainingDiverged, UnknownKeyError
+from rlcore.run import build, run_seeds
 
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "configs"
+CONFIG_DIR = Path(rlcore.configs.__file__).resolve().parent
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
 EXIT_INTERRUPTED = 130
 MAX_PREFLIGHT_COMBINATIONS = 64
 SWEEPER_PARAMS = "hydra.sweeper.params."
-GROUPS = ("algo", "env", "trainer", "experiment", "bocsi_csato", "hparams_search")
+OPTUNA_SWEEPER_INSTALL = "pip install --no-deps hydra-optuna-sweeper==1.3.0"
+log = logging.getLogger(__name__)
 
 
 def fail(message: str, status: int = EXIT_BAD_INPUT) -> None:
@@ -61,7 +68,8 @@ def describe(error: Exception, overrides: list[str]) -> str:
         missing = re.search(r"Could not find '(hydra/(?:launcher|sweeper))/(\w+)'", str(error))
         if missing:
             group, name = missing.groups()
-            return f"{group}={name} is not installed; choose one of: {', '.join(group_options(group))}"
+            hint = f" (the Optuna sweeper: {OPTUNA_SWEEPER_INSTALL})" if name == "optuna" else ""
+            return f"{group}={name} is not installed; choose one of: {', '.join(group_options(group))}{hint}"
         return str(error).splitlines()[0]
 
     for cause in _chain(error):
@@ -91,9 +99,23 @@ def _chain(error: BaseException):
         error = error.__cause__ or error.__context__
 
 
+def config_groups() -> list[str]:
+    """The config groups of configs/ (algo, env, trainer, experiment, ...), not Hydra's own."""
+    return sorted(p.name for p in CONFIG_DIR.iterdir() if p.is_dir() and p.name not in ("hydra", "__pycache__"))
+
+
+def groups_help() -> str:
+    """``group: option, option, ...`` per config group, for ``--help`` (configs/hydra/help/rlcore.yaml)."""
+    lines = []
+    for group in config_groups():
+        options = sorted(p.stem for p in (CONFIG_DIR / group).glob("*.yaml"))
+        lines.append(f"{group}: {', '.join(options)}")
+    return "\n".join(lines)
+
+
 def _keys(group: str, overrides: list[str]) -> str:
     """The keys a group (or, for ``group=""``, the top level) accepts."""
-    keep = [o for o in overrides if o.split("=")[0] in GROUPS]
+    keep = [o for o in overrides if o.split("=")[0] in config_groups()]
     cfg = compose("train", overrides=keep)
     node = cfg[group] if group else cfg
     return ", ".join(key for key in node if key != "name")
@@ -153,45 +175,79 @@ def make_storage_dir(hydra_cfg: DictConfig) -> None:
         Path(storage.removeprefix("sqlite:///")).parent.mkdir(parents=True, exist_ok=True)
 
 
-def preflight(argv: list[str]) -> None:
-    """Exit with status 2 and one line on stderr if the command line's config is not valid.
+def check(overrides: list[str], multirun: bool) -> DictConfig:
+    """The composed config (with its ``hydra`` node) of the overrides' first combination, after
+    every combination has been composed, validated and built; raises :class:`BadInput`.
 
-    A multirun (``-m``, or ``hydra.mode: MULTIRUN`` in a preset) is checked for its sweeps on the
-    command line and the search space of its sweeper config (``hydra.sweeper.params``) alike.
+    A multirun is checked for its sweeps on the command line and the search space of its sweeper
+    config (``hydra.sweeper.params``) alike. A sweep needs ``multirun`` (``-m``): a preset that
+    declares one is refused without it, as Hydra 1.4 does not let a preset switch to multirun.
     """
+    register_schemas()
+    try:
+        swept, fixed = split_overrides(overrides)
+        first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
+    except HydraException as error:
+        raise BadInput(str(error).splitlines()[0]) from None
+    if swept and not multirun:
+        key, value = next(iter(swept.items()))
+        raise BadInput(
+            f"{key}={value} is a sweep: Hydra takes sweeps on the command line only with -m (python train.py -m ...)"
+        )
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        try:
+            cfg = compose("train", overrides=first, return_hydra_config=True)
+            declared = sweeper_params(cfg.hydra)
+            if declared and not multirun:
+                raise BadInput(
+                    f"this config declares a sweep (hydra.sweeper.params: {', '.join(declared)}); "
+                    f"run it with -m: python train.py -m {' '.join(overrides)}"
+                )
+            combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
+        except ConfigError:
+            raise
+        except (HydraException, OmegaConfBaseException) as error:
+            raise BadInput(describe(error, first)) from None
+        for combination in combinations:
+            try:
+                combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
+                env, eval_env, _ = build(validate(combination_cfg))
+                env.close()
+                eval_env.close()
+            except ConfigError:
+                raise
+            except (HydraException, OmegaConfBaseException) as error:
+                raise BadInput(describe(error, combination)) from None
+    return cfg
+
+
+def preflight(argv: list[str]) -> None:
+    """Exit with status 2 and one line on stderr if the command line's config is not valid."""
     register_schemas()
     args = get_args_parser().parse_args(argv)
     if args.help or args.hydra_help or args.cfg or args.info or args.shell_completion:
         return
     try:
-        swept, fixed = split_overrides(args.overrides)
-        first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
-    except HydraException as error:
-        fail(str(error).splitlines()[0])
-    if swept and not args.multirun:
-        key, value = next(iter(swept.items()))
-        fail(f"{key}={value} is a sweep: Hydra takes sweeps on the command line only with -m (python train.py -m ...)")
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        try:
-            hydra_cfg = compose("train", overrides=first, return_hydra_config=True).hydra
-            combinations = [first]
-            if args.multirun or hydra_cfg.mode == RunMode.MULTIRUN:
-                combinations = sweep_combinations(sweeper_params(hydra_cfg) | swept, fixed)
-        except (HydraException, OmegaConfBaseException, ConfigError) as error:
-            fail(describe(error, first))
-        for combination in combinations:
-            try:
-                cfg = compose("train", overrides=combination, return_hydra_config=True)
-                env, eval_env, _ = build(validate(cfg))
-                env.close()
-                eval_env.close()
-            except (HydraException, OmegaConfBaseException, ConfigError) as error:
-                fail(describe(error, combination))
-    make_storage_dir(hydra_cfg)
+        cfg = check(args.overrides, args.multirun)
+    except BadInput as error:
+        fail(str(error))
+    make_storage_dir(cfg.hydra)
 
 
 class JobFailed(Exception):
     """A multirun job that stopped on bad input or divergence; the sweep goes on with the others."""
+
+
+@contextlib.contextmanager
+def removed_on_bad_input(run_dir: Path):
+    """A run that bad input stops before its first checkpoint leaves no run directory behind."""
+    fresh = not any(run_dir.glob("checkpoint.pt*"))
+    try:
+        yield
+    except ConfigError:
+        if fresh:
+            shutil.rmtree(run_dir, ignore_errors=True)
+        raise
 
 
 def run_job(run, cfg, run_dir: Path, multirun: bool = False) -> float:
@@ -200,12 +256,10 @@ def run_job(run, cfg, run_dir: Path, multirun: bool = False) -> float:
     In a multirun the line is printed and the job fails (Hydra records it and the other jobs go
     on); a single run exits with the status instead.
     """
-    fresh = not any(run_dir.glob("checkpoint.pt*"))
     try:
-        return run(cfg, run_dir)
+        with removed_on_bad_input(run_dir):
+            return run(cfg, run_dir)
     except ConfigError as error:
-        if fresh:
-            shutil.rmtree(run_dir, ignore_errors=True)
         message, status = str(error), EXIT_BAD_INPUT
     except TrainingDiverged as error:
         message = f"training diverged: {error}; the last good checkpoint is kept in {run_dir}"
@@ -216,3 +270,19 @@ def run_job(run, cfg, run_dir: Path, multirun: bool = False) -> float:
         print(f"error: {message}", file=sys.stderr)
         raise JobFailed(message)
     fail(message, status)
+
+
+def hydra_job(cfg: DictConfig) -> float:
+    """One Hydra job: a run (or ``seeds_per_job`` runs) in Hydra's output dir; returns the metric."""
+    hydra_cfg = HydraConfig.get()
+    run_dir = Path(hydra_cfg.runtime.output_dir)
+    objective = run_job(run_seeds, cfg, run_dir, multirun=hydra_cfg.mode == RunMode.MULTIRUN)
+    log.info(f"run directory: {run_dir}\nsee the curves with: tensorboard --logdir {run_dir}")
+    return objective
+
+
+def main() -> None:
+    """``rlcore-train [-m] [key=value ...]``: check the command line, then let Hydra run it."""
+    preflight(sys.argv[1:])
+    OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
+    hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name="train")(hydra_job)()

@@ -13,13 +13,38 @@ from typing import Any
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 
-from envs import ball_in_cup, gridworld
-from envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.algos import ALGORITHMS
+from rlcore.envs import ball_in_cup, gridworld
+from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
-from rlcore.trainer import TrainerConfig
 
 OPTIMIZED_METRICS = ("episodes_to_solve", "final_eval_return")
+
+
+@dataclass
+class TrainerConfig:
+    max_episodes: int = 300
+    episodes_per_iteration: int = 5
+    eval_every: int = 1
+    eval_episodes: int = 5
+    stop_when_solved: bool = True
+    eval_stop_at_failure: bool = False
+    checkpoint_every: int = 1
+    progress: bool = True
+    torch_threads: int = 1
+    rollout_workers: int = 2
+
+    def __post_init__(self):
+        for key in (
+            "max_episodes",
+            "episodes_per_iteration",
+            "eval_every",
+            "eval_episodes",
+            "checkpoint_every",
+            "torch_threads",
+            "rollout_workers",
+        ):
+            require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
 
 
 @dataclass

@@ -27,7 +27,7 @@ from functools import cached_property
 
 import numpy as np
 
-from envs import ball_in_cup
+from rlcore.envs import ball_in_cup
 
 # Demonstrations to imitate, by name: each returns (dt, joint angles every dt from start to goal).
 DEMONSTRATIONS = {"ball_in_cup": lambda: (ball_in_cup.CONTROL_PERIOD, ball_in_cup.demonstration())}

@@ -3,7 +3,11 @@
 from __future__ import annotations
 
 
-class ConfigError(ValueError):
+class BadInput(ValueError):
+    """Input that cannot run, described in one line (the CLI prints it and exits with status 2)."""
+
+
+class ConfigError(BadInput):
     """A configuration value that is not allowed: names the key, the value and what is allowed."""
 
     def __init__(self, key: str, value, allowed: str):

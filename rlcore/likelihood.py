@@ -29,8 +29,9 @@ import torch
 from torch import nn
 
 from rlcore.dmp import DMPLayout
+from rlcore.episode import Episode
 from rlcore.networks import mlp
-from rlcore.rollout import Episode, PolicyLayout
+from rlcore.rollout import PolicyLayout
 
 
 class DMPMean(nn.Module):

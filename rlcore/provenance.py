@@ -15,6 +15,9 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def git_commit() -> str:
+    """The source tree's commit (``-dirty`` with uncommitted changes); "unknown" for an installed copy."""
+    if not (ROOT / ".git").exists():
+        return "unknown"
     try:
         commit = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True

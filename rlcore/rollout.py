@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-import envs  # noqa: F401  (registers the rlcore/* environments, also in worker processes)
+import rlcore.envs  # noqa: F401  (registers the rlcore/* environments, also in worker processes)
+from rlcore.episode import Episode, run_episode
 
 EXPLORATIONS = ("gaussian", "sde")
 
@@ -77,19 +78,6 @@ class Exploration:
     seed: int
 
 
-@dataclass
-class Episode:
-    """One rolled-out episode; observations, actions (and SDE's Theta_e) only when recorded."""
-
-    episode_return: float
-    length: int
-    success: bool
-    observations: np.ndarray | None = None
-    actions: np.ndarray | None = None
-    rewards: np.ndarray | None = None
-    exploration_matrix: np.ndarray | None = None
-
-
 @dataclass(frozen=True)
 class RolloutTask:
     """One episode to roll out; the trainer fills in ``env_seed``."""
@@ -100,8 +88,8 @@ class RolloutTask:
     env_seed: int | None = None
 
 
-def run_episode(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
-    """Roll out a = f(s; theta) (+ exploration noise) for one whole episode."""
+def run_task(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
+    """Roll out a = f(s; theta) (+ exploration noise) for one whole episode (rlcore/episode.py)."""
     policy = layout.policy(np.asarray(task.theta, dtype=np.float64))
     exploration = task.exploration
     if exploration is not None:
@@ -109,27 +97,23 @@ def run_episode(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episod
         sigma = np.asarray(exploration.sigma)
         if exploration.kind == "sde":
             exploration_matrix = noise_rng.standard_normal((layout.obs_dim, layout.action_dim)) * sigma
-    observations, actions, rewards = [], [], []
-    obs, _ = env.reset(seed=task.env_seed)
-    episode_return, length = 0.0, 0
-    while True:
+
+    def act(obs: np.ndarray) -> np.ndarray:
         action = policy(obs)
-        if exploration is not None:
-            if exploration.kind == "gaussian":
-                action = action + sigma * noise_rng.standard_normal(layout.action_dim)
-            else:
-                action = action + exploration_matrix.T @ obs
-        if task.record:
-            observations.append(obs)
-            actions.append(action)
-        obs, reward, terminated, truncated, info = env.step(action.astype(np.float32))
-        episode_return += reward
-        length += 1
-        if task.record:
-            rewards.append(reward)
-        if terminated or truncated:
-            break
-    episode = Episode(episode_return, length, bool(info.get("is_success", False)))
+        if exploration is None:
+            return action
+        if exploration.kind == "gaussian":
+            return action + sigma * noise_rng.standard_normal(layout.action_dim)
+        return action + exploration_matrix.T @ obs
+
+    observations, actions, rewards = [], [], []
+
+    def record(obs, action, reward, next_obs, terminated) -> None:
+        observations.append(obs)
+        actions.append(action)
+        rewards.append(reward)
+
+    episode = run_episode(env, act, task.env_seed, record if task.record else None, float32_actions=True)
     if task.record:
         episode.observations = np.asarray(observations)
         episode.actions = np.asarray(actions)
@@ -150,7 +134,7 @@ def _init_worker(env_id: str, env_kwargs: dict, layout: PolicyLayout) -> None:
 
 
 def _run_chunk(tasks: list[RolloutTask]) -> list[Episode]:
-    return [run_episode(_worker_env, _worker_layout, task) for task in tasks]
+    return [run_task(_worker_env, _worker_layout, task) for task in tasks]
 
 
 class Rollouts:
@@ -172,11 +156,11 @@ class Rollouts:
     def run(self, tasks: list[RolloutTask]) -> list[Episode]:
         """Episodes in the order of ``tasks``."""
         if self._pool is None:
-            return [run_episode(self._env, self.layout, task) for task in tasks]
+            return [run_task(self._env, self.layout, task) for task in tasks]
         # Interleaved chunks balance long and short episodes; this process rolls out the first.
         chunks = [tasks[i :: self.workers] for i in range(self.workers)]
         futures = [self._pool.submit(_run_chunk, chunk) for chunk in chunks[1:]]
-        results = [[run_episode(self._env, self.layout, task) for task in chunks[0]]]
+        results = [[run_task(self._env, self.layout, task) for task in chunks[0]]]
         results += [future.result() for future in futures]
         episodes: list[Episode] = [None] * len(tasks)  # type: ignore[list-item]
         for i, chunk in enumerate(results):

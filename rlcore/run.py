@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 import json
+import logging
 import os
 import random
 from pathlib import Path
@@ -17,16 +18,20 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-import envs  # noqa: F401  (registers the rlcore/* environments)
+import rlcore
+import rlcore.envs  # noqa: F401  (registers the rlcore/* environments)
 from rlcore.algos import ALGORITHMS
+from rlcore.algos.base import Learner, check_learner_fits_env
 from rlcore.config import Experiment, validate
 from rlcore.errors import ConfigError
 from rlcore.logger import RunLogger
+from rlcore.provenance import git_commit
 from rlcore.rollout import Rollouts
 from rlcore.trainer import CHECKPOINT_FILE, Trainer, checkpoint_identity
 
 SUMMARY_FILE = "summary.json"
 HPARAM_METRICS = ["eval/mean_reward", "eval/success_rate", "rollout/ep_rew_mean"]
+log = logging.getLogger(__name__)
 
 
 def seed_everything(seed: int) -> None:
@@ -36,13 +41,20 @@ def seed_everything(seed: int) -> None:
     torch.manual_seed(seed)
 
 
-def build(experiment: Experiment) -> tuple[gym.Env, gym.Env, object]:
-    """The training env, the evaluation env and the algorithm; raises ConfigError on a mismatch."""
+def build(experiment: Experiment) -> tuple[gym.Env, gym.Env, Learner]:
+    """The training env, the evaluation env and the learner; raises ConfigError where the learner's
+    declared needs (rlcore/algos/base.py) rule the env out, or its config does not fit the env."""
     env = gym.make(experiment.env.id, **experiment.env.make_kwargs(training=True))
     eval_env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
     algo_class, _ = ALGORITHMS[experiment.algo.name]
-    env_model = {"env_model": env.unwrapped} if getattr(algo_class, "uses_env_model", False) else {}
-    algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed, **env_model)
+    try:
+        check_learner_fits_env(algo_class, experiment.algo.name, env)
+        env_model = {} if algo_class.env_model == "none" else {"env_model": env.unwrapped}
+        algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed, **env_model)
+    except ConfigError:
+        env.close()
+        eval_env.close()
+        raise
     return env, eval_env, algo
 
 
@@ -113,7 +125,7 @@ def run_seeds(cfg: DictConfig, run_dir: Path) -> float:
         seed_cfg.seed = cfg.seed + offset
         metrics.append(run(seed_cfg, Path(run_dir) / f"seed{seed_cfg.seed}"))
     mean = float(np.mean(metrics))
-    print(f"mean {cfg.optimized_metric} over seeds {cfg.seed}-{cfg.seed + cfg.seeds_per_job - 1}: {mean:g}")
+    log.info(f"mean {cfg.optimized_metric} over seeds {cfg.seed}-{cfg.seed + cfg.seeds_per_job - 1}: {mean:g}")
     return mean
 
 
@@ -123,7 +135,7 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
     summary_path = run_dir / SUMMARY_FILE
     if summary_path.exists():
         summary = json.loads(summary_path.read_text())
-        print(f"{run_dir} has finished already (summary.json); nothing to do")
+        log.info(f"{run_dir} has finished already (summary.json); nothing to do")
         return objective(summary, experiment)
 
     identity = run_identity(cfg)
@@ -133,7 +145,7 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)
     rollouts = None
-    if hasattr(algo, "ask"):
+    if algo.kind == "episodic":
         rollouts = Rollouts(
             experiment.env.id, experiment.env.make_kwargs(), algo.layout, experiment.trainer.rollout_workers
         )
@@ -142,7 +154,7 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
     if trainer.checkpoint_path.exists():
         trainer.load_checkpoint()
         resume_step = trainer.progress.steps
-        print(f"resuming from {trainer.checkpoint_path} at episode {trainer.progress.episodes}")
+        log.info(f"resuming from {trainer.checkpoint_path} at episode {trainer.progress.episodes}")
     logger = RunLogger(run_dir, resume_step)
     if resume_step is None:
         logger.log_hparams(flat_hparams(cfg), HPARAM_METRICS)
@@ -167,8 +179,10 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
         "iterations": progress.iterations,
         "final_eval_return": progress.last_eval_return,
         "wall_time_s": round(progress.wall_time_s, 3),
+        "rlcore_version": rlcore.__version__,
+        "commit": git_commit(),
     }
     write_json_atomically(summary_path, summary)
     solved = f"solved after {progress.episodes_to_solve} episodes" if progress.episodes_to_solve else "not solved"
-    print(f"{solved}; final greedy return {progress.last_eval_return:.1f}; {progress.episodes} episodes in total")
+    log.info(f"{solved}; final greedy return {progress.last_eval_return:.1f}; {progress.episodes} episodes in total")
     return objective(summary, experiment)

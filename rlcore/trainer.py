@@ -2,7 +2,7 @@
 
 One *iteration* of a step-based or batch learner (rlcore/algos/base.py) collects
 ``episodes_per_iteration`` episodes with its behaviour policy, then calls ``algo.update()`` once.
-One iteration of an episodic policy-search learner (rlcore/algos/episodic.py) rolls out the
+One iteration of an episodic policy-search learner (the same file) rolls out the
 population that ``algo.ask()`` returns -- batched across ``rollout_workers`` processes, each
 episode from its own seeded start state -- and hands the episodes to ``algo.tell()``.
 
@@ -25,41 +25,16 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from rlcore.algos.base import Algorithm, begin_episode, check_finite_losses
-from rlcore.algos.episodic import EpisodicAlgorithm
-from rlcore.errors import TrainingDiverged, require
+from rlcore.algos.base import Learner, check_finite_losses
+from rlcore.config import TrainerConfig
+from rlcore.episode import run_episode
+from rlcore.errors import TrainingDiverged
 from rlcore.logger import RunLogger
 from rlcore.rollout import Rollouts, RolloutTask
 
 CHECKPOINT_FILE = "checkpoint.pt"
 ROLLOUT_WINDOW = 100  # episodes averaged in rollout/ep_rew_mean, as in Stable-Baselines3
 EVAL_SEED_OFFSET = 1_000_000  # evaluation start states are seeded apart from training's
-
-
-@dataclass
-class TrainerConfig:
-    max_episodes: int = 300
-    episodes_per_iteration: int = 5
-    eval_every: int = 1
-    eval_episodes: int = 5
-    stop_when_solved: bool = True
-    eval_stop_at_failure: bool = False
-    checkpoint_every: int = 1
-    progress: bool = True
-    torch_threads: int = 1
-    rollout_workers: int = 2
-
-    def __post_init__(self):
-        for key in (
-            "max_episodes",
-            "episodes_per_iteration",
-            "eval_every",
-            "eval_episodes",
-            "checkpoint_every",
-            "torch_threads",
-            "rollout_workers",
-        ):
-            require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
 
 
 @dataclass
@@ -80,19 +55,19 @@ class Trainer:
         self,
         env: gym.Env,
         eval_env: gym.Env,
-        algo: Algorithm | EpisodicAlgorithm,
+        algo: Learner,
         config: TrainerConfig,
         run_dir: Path,
         seed: int,
         rollouts: Rollouts | None = None,
         identity: dict | None = None,
     ):
-        """``rollouts`` is required for an episodic algorithm (one with ``ask`` and ``tell``);
+        """``rollouts`` is required for an episodic learner (``algo.kind == "episodic"``);
         ``identity`` (the settings that define the run) is stored in every checkpoint."""
         self.env, self.eval_env, self.algo, self.config = env, eval_env, algo, config
         self.rollouts = rollouts
         self.identity = identity or {}
-        self.episodic = hasattr(algo, "ask")
+        self.episodic = algo.kind == "episodic"
         self.run_dir = Path(run_dir)
         self.seed = seed
         self.episode_seeds = np.random.default_rng([seed, 1])
@@ -171,19 +146,10 @@ class Trainer:
         return self.progress.episodes >= self.config.max_episodes or (self.config.stop_when_solved and solved)
 
     def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> tuple[float, int, bool]:
-        obs, _ = env.reset(seed=seed)
-        begin_episode(self.algo, explore)
-        episode_return, length = 0.0, 0
-        while True:
-            action = self.algo.act(obs, explore)
-            next_obs, reward, terminated, truncated, info = env.step(action)
-            if explore:
-                self.algo.observe(obs, action, reward, next_obs, terminated)
-            episode_return += reward
-            length += 1
-            if terminated or truncated:
-                return episode_return, length, bool(info.get("is_success", False))
-            obs = next_obs
+        algo = self.algo
+        algo.start_episode(explore)
+        episode = run_episode(env, lambda obs: algo.act(obs, explore), seed, algo.observe if explore else None)
+        return episode.episode_return, episode.length, episode.success
 
     def _evaluate(self) -> dict[str, float]:
         """Greedy episodes from fixed start states (the same ones at every evaluation).

@@ -21,7 +21,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-import envs  # noqa: F401
+import rlcore.envs  # noqa: F401
 from rlcore.provenance import ROOT, provenance
 
 

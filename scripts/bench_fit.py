@@ -23,7 +23,7 @@ import torch
 from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
-import envs  # noqa: F401  (registers rlcore/CartPole-v0)
+import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
 from rlcore.config import register_schemas, validate
 from rlcore.provenance import ROOT, provenance
 from rlcore.run import build

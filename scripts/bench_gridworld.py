@@ -24,7 +24,7 @@ import gymnasium as gym
 import numpy as np
 from bench_learning import run_seed
 
-import envs  # noqa: F401
+import rlcore.envs  # noqa: F401
 from rlcore.provenance import ROOT, median_iqr, provenance
 
 CURVE_TAGS = ("train/value_error_mean", "train/value_error_max")

@@ -34,7 +34,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 
-import envs  # noqa: F401  (registers rlcore/CartPole-v0)
+import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
 from rlcore.bench import run_train_seed
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 from rlcore.trainer import EVAL_SEED_OFFSET

@@ -28,13 +28,13 @@ import json
 import gymnasium as gym
 import numpy as np
 
-import envs  # noqa: F401  (registers rlcore/CartPole-v0)
+import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
 from rlcore.algos.enac import enac_gradient
 from rlcore.algos.npg import fisher_natural_gradient
 from rlcore.algos.reinforce import reinforce_gradient
 from rlcore.likelihood import score_vectors
 from rlcore.provenance import ROOT, provenance
-from rlcore.rollout import Exploration, PolicyLayout, RolloutTask, run_episode
+from rlcore.rollout import Exploration, PolicyLayout, RolloutTask, run_task
 
 LAYOUT = PolicyLayout(obs_dim=4, action_dim=1)
 SIGMAS = {"gaussian": 0.3, "sde": 1.0}
@@ -49,7 +49,7 @@ def rollout(env, rng, kind, theta, sigma, count, start_seed=None):
         env_seed = int(rng.integers(2**31)) if start_seed is None else start_seed
         exploration = Exploration(kind, (sigma,), int(rng.integers(2**31)))
         task = RolloutTask(theta=theta, exploration=exploration, record=True, env_seed=env_seed)
-        episodes.append(run_episode(env, LAYOUT, task))
+        episodes.append(run_task(env, LAYOUT, task))
     return episodes
 
 

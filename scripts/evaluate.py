@@ -3,10 +3,11 @@
     python scripts/evaluate.py run_dir=runs/power-ball_in_cup-catch/seed0-... [episodes=5] [video=true]
     python scripts/evaluate.py --run-dir runs/... [--episodes 5] [--no-video]
 
-The run is rebuilt from its ``.hydra/config.yaml`` (as ``train.py`` built it) and its algorithm
-state from ``checkpoint.pt``; the greedy policy (an episodic learner's mean parameters, a
-step-based learner's ``act(obs, explore=False)``) runs from the same fixed start states as the
-trainer's evaluations. Results go to ``<run_dir>/evaluation/``:
+The run is rebuilt from its ``.hydra/config.yaml`` (as ``train.py`` built it) and its learner
+from ``checkpoint.pt`` (``rlcore.api.load_run``); the greedy policy (an episodic learner's mean
+parameters, a step-based learner's ``act(obs, explore=False)``: ``GreedyPolicy``) runs from the
+same fixed start states as the trainer's evaluations, through the trainer's episode loop.
+Results go to ``<run_dir>/evaluation/``:
 
 * ``evaluation.json``: success rate, mean return, every episode's return, length and success
 * ``episode.gif``: the first episode, rendered offscreen (MuJoCo environments only; pillow
@@ -31,59 +32,19 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 import gymnasium as gym  # noqa: E402
 import numpy as np  # noqa: E402
 import torch  # noqa: E402
-from omegaconf import OmegaConf  # noqa: E402
 from PIL import Image  # noqa: E402
 from torch.utils.tensorboard import SummaryWriter  # noqa: E402
 
-import envs  # noqa: E402
-from rlcore.algos import ALGORITHMS  # noqa: E402
-from rlcore.algos.base import begin_episode  # noqa: E402
-from rlcore.config import ENVIRONMENTS, TrainConfig, validate  # noqa: E402
-from rlcore.errors import ConfigError  # noqa: E402
-from rlcore.run import build  # noqa: E402
-from rlcore.trainer import CHECKPOINT_FILE, EVAL_SEED_OFFSET, TrainerConfig  # noqa: E402
+import rlcore.envs  # noqa: E402
+from rlcore.algos.base import GreedyPolicy  # noqa: E402
+from rlcore.api import load_run  # noqa: E402
+from rlcore.episode import run_episode  # noqa: E402
+from rlcore.errors import BadInput  # noqa: E402
+from rlcore.trainer import EVAL_SEED_OFFSET  # noqa: E402
 
 VIDEO_FPS = 25  # frames per second of the GIF (every k-th control step, played in real time)
 VIDEO_WIDTH, VIDEO_HEIGHT = 320, 240
 STRIP_FRAMES = 8  # frames of the video in the TensorBoard image
-
-
-def load_experiment(run_dir: Path):
-    """The validated experiment of a run, from the config Hydra saved in it."""
-    saved = OmegaConf.load(run_dir / ".hydra" / "config.yaml")
-    cfg = OmegaConf.structured(TrainConfig)
-    cfg.algo = OmegaConf.merge(OmegaConf.structured(ALGORITHMS[saved.algo.name][1]), saved.algo)
-    cfg.env = OmegaConf.merge(OmegaConf.structured(ENVIRONMENTS[saved.env.name]), saved.env)
-    cfg.trainer = OmegaConf.merge(OmegaConf.structured(TrainerConfig), saved.trainer)
-    cfg.seed, cfg.optimized_metric = saved.seed, saved.optimized_metric
-    return validate(cfg)
-
-
-def greedy_policy(algo):
-    """obs -> action for one episode; call again for the next episode (a DMP restarts its clock,
-    a learner with per-episode state starts its episode, as in the trainer)."""
-    if hasattr(algo, "ask"):
-        return algo.layout.policy(algo.greedy_parameters())
-    begin_episode(algo, explore=False)
-    return lambda obs: algo.act(obs, explore=False)
-
-
-def run_episode(env: gym.Env, policy, seed: int, frame_stride: int | None) -> tuple[float, int, bool, list]:
-    """One greedy episode; with ``frame_stride``, every that-many-th frame rendered."""
-    obs, _ = env.reset(seed=seed)
-    frames = [env.render()] if frame_stride else []
-    episode_return, length = 0.0, 0
-    while True:
-        action = policy(obs)
-        if isinstance(env.action_space, gym.spaces.Box):
-            action = np.asarray(action, dtype=np.float32)
-        obs, reward, terminated, truncated, info = env.step(action)
-        episode_return += float(reward)
-        length += 1
-        if frame_stride and length % frame_stride == 0:
-            frames.append(env.render())
-        if terminated or truncated:
-            return episode_return, length, bool(info.get("is_success", False)), frames
 
 
 def make_env(experiment, video: bool) -> tuple[gym.Env, str | None]:
@@ -91,7 +52,7 @@ def make_env(experiment, video: bool) -> tuple[gym.Env, str | None]:
     kwargs = experiment.env.make_kwargs()
     if not video:
         return gym.make(experiment.env.id, **kwargs), "not asked for"
-    if experiment.env.id not in envs.MUJOCO_ENV_IDS:
+    if experiment.env.id not in rlcore.envs.MUJOCO_ENV_IDS:
         return gym.make(experiment.env.id, **kwargs), f"{experiment.env.id} does not render frames"
     env = gym.make(experiment.env.id, **kwargs, render_mode="rgb_array", width=VIDEO_WIDTH, height=VIDEO_HEIGHT)
     try:
@@ -104,25 +65,22 @@ def make_env(experiment, video: bool) -> tuple[gym.Env, str | None]:
 
 
 def evaluate(run_dir: Path, episodes: int, video: bool) -> dict:
-    experiment = load_experiment(run_dir)
+    experiment, learner = load_run(run_dir)
     torch.set_num_threads(experiment.trainer.torch_threads)
-    train_env, eval_env, algo = build(experiment)
-    train_env.close()
-    eval_env.close()
-    algo.load_state_dict(torch.load(run_dir / CHECKPOINT_FILE, weights_only=False)["algo"])
-
+    policy = GreedyPolicy(learner)
     env, no_video_reason = make_env(experiment, video)
-    frame_stride = None
+    frame_every = 0
     if no_video_reason is None:
-        frame_stride = max(1, round(env.metadata["render_fps"] / VIDEO_FPS))
+        frame_every = max(1, round(env.metadata["render_fps"] / VIDEO_FPS))
     results, frames = [], []
     for k in range(episodes):
         seed = experiment.seed + EVAL_SEED_OFFSET + k  # the trainer's evaluation start states
-        episode_return, length, success, episode_frames = run_episode(
-            env, greedy_policy(algo), seed, frame_stride if k == 0 else None
+        policy.reset()
+        episode = run_episode(env, policy, seed, frame_every=frame_every if k == 0 else 0)
+        results.append(
+            {"seed": seed, "return": episode.episode_return, "length": episode.length, "success": episode.success}
         )
-        results.append({"seed": seed, "return": episode_return, "length": length, "success": success})
-        frames = frames or episode_frames
+        frames = frames or episode.frames
     env.close()
 
     out = run_dir / "evaluation"
@@ -182,9 +140,6 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.exit(2, f"error: episodes={args.episodes} is not allowed; episodes >= 1\n")
-    for needed in (".hydra/config.yaml", CHECKPOINT_FILE):
-        if not (args.run_dir / needed).exists():
-            parser.exit(2, f"error: run_dir={args.run_dir} is not allowed; it has no {needed}\n")
     return args
 
 
@@ -192,8 +147,9 @@ def main() -> None:
     args = parse_args(sys.argv[1:])
     try:
         summary = evaluate(args.run_dir, args.episodes, args.video == "true")
-    except ConfigError as error:
-        sys.exit(f"error: {error}")
+    except BadInput as error:
+        print(f"error: {error}", file=sys.stderr)
+        sys.exit(2)
     successes = round(summary["success_rate"] * summary["episodes"])
     print(
         f"greedy policy of {summary['algo']} on {summary['env']}: {successes}/{summary['episodes']} episodes "

@@ -15,12 +15,12 @@ import gymnasium as gym  # noqa: E402
 import mujoco  # noqa: E402
 from PIL import Image  # noqa: E402
 
-import envs  # noqa: E402, F401
+import rlcore.envs  # noqa: E402, F401
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--env", default="rlcore/CartPole-v0", choices=envs.MUJOCO_ENV_IDS)
+    parser.add_argument("--env", default="rlcore/CartPole-v0", choices=rlcore.envs.MUJOCO_ENV_IDS)
     parser.add_argument("--qpos", type=float, nargs="*", help="joint positions to show (default: a reset state)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, required=True)

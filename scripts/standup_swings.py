@@ -31,8 +31,8 @@ import gymnasium as gym
 import numpy as np
 from omegaconf import OmegaConf
 
-import envs  # noqa: F401
-from envs.standup_swing import THETA_M, ramped_servo_sequence
+import rlcore.envs  # noqa: F401
+from rlcore.envs.standup_swing import THETA_M, ramped_servo_sequence
 from rlcore.provenance import ROOT, provenance
 
 # the demonstration of experiment=hierarchical_standup_demo without its final target, upright, and its sub-goals

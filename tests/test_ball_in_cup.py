@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+import sys
+
 import gymnasium as gym
 import numpy as np
 import pytest
 import torch
 from gymnasium.utils.env_checker import check_env
 
-import envs  # noqa: F401
-from envs import ball_in_cup
+import rlcore.envs  # noqa: F401
 from rlcore.algos.episodic import dmp_layout
 from rlcore.algos.power import PoWER, PoWERConfig, power_update, returns_to_go
 from rlcore.dmp import DynamicMotorPrimitives
+from rlcore.envs import ball_in_cup
+from rlcore.episode import Episode
 from rlcore.likelihood import score_vectors
-from rlcore.rollout import Episode, Rollouts, RolloutTask
+from rlcore.rollout import Rollouts, RolloutTask
 
 from .conftest import evaluate, evaluate_script, read_summary, train
 
@@ -159,9 +162,10 @@ def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
         (["--run-dir", "{tmp}", "--episodes", "0"], "error: episodes=0 is not allowed; episodes >= 1\n"),
     ],
 )
-def test_evaluate_refuses_bad_input_in_one_line(tmp_path, capsys, argv, message):
+def test_evaluate_refuses_bad_input_in_one_line(tmp_path, capsys, monkeypatch, argv, message):
+    monkeypatch.setattr(sys, "argv", ["evaluate.py", *(arg.format(tmp=tmp_path) for arg in argv)])
     with pytest.raises(SystemExit) as exit_info:
-        evaluate_script().parse_args([arg.format(tmp=tmp_path) for arg in argv])
+        evaluate_script().main()
     assert exit_info.value.code == 2
     assert capsys.readouterr().err == message.format(tmp=tmp_path)
 

@@ -15,7 +15,7 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import envs  # noqa: F401
+import rlcore.envs  # noqa: F401
 
 from .conftest import ROOT
 

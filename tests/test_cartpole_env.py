@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import envs  # noqa: F401
-from envs.cartpole import ANGLE_LIMIT
+import rlcore.envs  # noqa: F401
+from rlcore.envs.cartpole import ANGLE_LIMIT
 
 
 def make(**kwargs) -> gym.Env:

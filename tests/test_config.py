@@ -8,14 +8,12 @@ import sys
 
 import pytest
 from hydra import compose, initialize_config_dir
-from hydra.types import RunMode
 from omegaconf import OmegaConf
 
 from rlcore.algos import ALGORITHMS
 from rlcore.cli import CONFIG_DIR, preflight
-from rlcore.config import ENVIRONMENTS, register_schemas, validate
+from rlcore.config import ENVIRONMENTS, TrainerConfig, register_schemas, validate
 from rlcore.run import build
-from rlcore.trainer import TrainerConfig
 
 from .conftest import ROOT
 
@@ -64,7 +62,7 @@ def test_every_algo_env_pair_composes_and_builds(overrides):
     experiment = validate(composed(overrides))
     env, eval_env, algo = build(experiment)
     obs, _ = env.reset(seed=0)
-    if hasattr(algo, "ask"):  # episodic policy search: a population of parameter vectors
+    if algo.kind == "episodic":  # episodic policy search: a population of parameter vectors
         assert all(task.theta.shape == (algo.layout.size,) for task in algo.ask())
     else:
         env.step(algo.act(obs, explore=True))
@@ -127,7 +125,9 @@ BAD_INPUT = [
         ["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.params.algo.foo=interval(1,2)"],
         "unknown key 'algo.foo'; allowed keys: policy, hidden,",
     ),
-    (["hparams_search=nfqca_optuna", "algo=fd"], "unknown key 'algo.gamma'; allowed keys: policy, hidden,"),
+    (["-m", "hparams_search=nfqca_optuna", "algo=fd"], "unknown key 'algo.gamma'; allowed keys: policy, hidden,"),
+    (["hparams_search=nfqca_optuna"], "this config declares a sweep (hydra.sweeper.params: algo.gamma,"),
+    (["experiment=bocsi_csato"], "run it with -m: python train.py -m experiment=bocsi_csato"),
     (["-m", "hparams_search=nfqca_optuna", "hydra.sweeper.params.algo.gamma=interval(0.5,2)"], "algo.gamma=2.0 is"),
     (["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.params.algo.population=interval(4,8)"], "type integer"),
     (["hydra/launcher=ray"], "hydra/launcher=ray is not available; choose one of: basic, joblib, slurm,"),
@@ -236,8 +236,8 @@ def test_bad_input_is_one_line_naming_the_key(argv, message, capsys):
 def test_good_input_passes_preflight(capsys, tmp_path):
     preflight(["algo=nfqca", "seed=3", "trainer.max_episodes=10"])
     preflight(["-m", "seed=1,2", "algo=nfq", "env.actions=discrete"])
-    preflight(["experiment=bocsi_csato"])
-    preflight(["hparams_search=nfqca_optuna", "hydra.sweep.dir=" + str(tmp_path / "sweep")])
+    preflight(["-m", "experiment=bocsi_csato"])
+    preflight(["-m", "hparams_search=nfqca_optuna", "hydra.sweep.dir=" + str(tmp_path / "sweep")])
     assert (tmp_path / "sweep").is_dir()  # the Optuna study's SQLite file needs its folder
     assert capsys.readouterr().err == ""
 
@@ -270,4 +270,4 @@ def test_sweep_presets_keep_their_fixed_sweep_dir(preset, sweep_dir):
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
         hydra_cfg = compose("train", overrides=[preset], return_hydra_config=True).hydra
     assert hydra_cfg.sweep.dir == sweep_dir
-    assert hydra_cfg.mode == RunMode.MULTIRUN
+    assert hydra_cfg.sweeper.params  # a sweep, which takes -m on the command line (Hydra 1.4 refuses hydra.mode)

@@ -7,10 +7,11 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import envs  # noqa: F401
-from envs.gridworld import GOAL_REWARD, PIT_REWARD, STEP_REWARD
+import rlcore.envs  # noqa: F401
 from rlcore.algos.policy_iteration import PolicyIteration, PolicyIterationConfig
-from rlcore.algos.value_iteration import ValueIteration, ValueIterationConfig, model_of, solve_values
+from rlcore.algos.value_iteration import ValueIteration, ValueIterationConfig
+from rlcore.envs.gridworld import GOAL_REWARD, PIT_REWARD, STEP_REWARD
+from rlcore.mdp import model_of, solve_values
 
 UP, RIGHT, DOWN, LEFT = range(4)
 

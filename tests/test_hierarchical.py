@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-import envs  # noqa: F401
-from envs.standup_swing import SWING
+import rlcore.envs  # noqa: F401
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
+from rlcore.envs.standup_swing import SWING
 from rlcore.provenance import ROOT
 
 from .conftest import evaluate, read_summary, train

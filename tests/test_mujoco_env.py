@@ -7,7 +7,7 @@ import mujoco
 import numpy as np
 import pytest
 
-import envs  # noqa: F401
+import rlcore.envs  # noqa: F401
 
 
 @pytest.mark.parametrize("env_id", ["rlcore/CartPole-v0", "rlcore/StandUp-v0", "rlcore/BallInCup-v0"])

@@ -79,7 +79,7 @@ def test_policy_search_balances_the_pole_with_a_linear_policy(run_dir, algo, see
 
 def one_dimensional_episode(theta: float, sigma: float, rng: np.random.Generator, steps: int = 5):
     """An episode of the 1-D linear controller a = theta * s + eps of seed 000 p.24-25."""
-    from rlcore.rollout import Episode
+    from rlcore.episode import Episode
 
     states = rng.normal(0, 1, (steps, 1))
     actions = theta * states + sigma * rng.standard_normal((steps, 1))

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
-import envs  # noqa: F401
-from envs.standup import STANDING_HEIGHT
-from envs.standup_swing import SWING, ramped_servo_sequence, servo_action
+import rlcore.envs  # noqa: F401
+from rlcore.envs.standup import STANDING_HEIGHT
+from rlcore.envs.standup_swing import SWING, ramped_servo_sequence, servo_action
 
 
 def make(**kwargs) -> gym.Env:

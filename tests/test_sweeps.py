@@ -94,7 +94,7 @@ def test_submitit_local_multirun(tmp_path):
 
 def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
     sweep = tmp_path / "sweep"
-    overrides = ["hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]
+    overrides = ["-m", "hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]
     train_multirun(sweep, *overrides, "hydra.sweeper.n_trials=3")
 
     best = yaml.safe_load((sweep / "optimization_results.yaml").read_text())

@@ -1,7 +1,7 @@
 # @package _global_
 # Bocsi & Csato's comparison on the pole-balancing car (seed 001, sec. 3): QL, FD, VP, NG and EA,
 # linear policies, episodes until a good policy is found, 80 seeds each, two jobs at a time:
-#   make bocsi-csato   (= python train.py experiment=bocsi_csato, then scripts/aggregate.py on its runs)
+#   make bocsi-csato   (= python train.py -m experiment=bocsi_csato, then scripts/aggregate.py on its runs)
 # A rerun skips the runs that have a summary.json. Fewer seeds or methods: a sweep on the command
 # line replaces the preset's, e.g. python train.py -m experiment=bocsi_csato 'seed=range(10)' bocsi_csato=vp,ng
 defaults:
@@ -13,7 +13,6 @@ trainer:
   eval_stop_at_failure: true  # only episodes_to_solve is compared: evaluations end at their first failure
 
 hydra:
-  mode: MULTIRUN
   sweep:
     dir: experiments/bocsi_csato_pole_balancing/runs
     subdir: ${hydra.job.override_dirname}

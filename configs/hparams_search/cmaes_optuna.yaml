@@ -1,6 +1,6 @@
 # @package _global_
 # Optuna search over CMA-ES's population and initial step size on the cart-pole balance task
-# (linear policy): python train.py hparams_search=cmaes_optuna. See nfqca_optuna.yaml for how the
+# (linear policy): python train.py -m hparams_search=cmaes_optuna. See nfqca_optuna.yaml for how the
 # trials, the seeds per trial, the stored study and the results are laid out.
 defaults:
   - override /algo: cmaes
@@ -17,7 +17,6 @@ trainer:
   rollout_workers: 1
 
 hydra:
-  mode: MULTIRUN
   sweep:
     dir: sweeps/cmaes_optuna
     subdir: ${hydra.job.override_dirname}

@@ -1,7 +1,7 @@
 # @package _global_
 # Optuna search over NFQCA's settings on the cart-pole balance task:
-#   python train.py hparams_search=nfqca_optuna                      (20 trials, 3 seeds each)
-#   python train.py hparams_search=nfqca_optuna hydra.sweeper.n_trials=5   (5 more: the study continues)
+#   python train.py -m hparams_search=nfqca_optuna                   (20 trials, 3 seeds each)
+#   python train.py -m hparams_search=nfqca_optuna hydra.sweeper.n_trials=5  (5 more: the study continues)
 # Each trial is one job that runs `seeds_per_job` seeds in <trial dir>/seed<k> and returns their
 # mean episodes to solve (an unsolved seed counts as trainer.max_episodes + 1). The study lives in
 # <sweep dir>/optuna.db; the best parameters go to <sweep dir>/optimization_results.yaml.
@@ -19,7 +19,6 @@ trainer:
   progress: false
 
 hydra:
-  mode: MULTIRUN
   sweep:
     dir: sweeps/nfqca_optuna
     subdir: ${hydra.job.override_dirname}

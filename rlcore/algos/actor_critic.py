@@ -29,7 +29,8 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from rlcore.errors import ConfigError, check_discount, require
+from rlcore.algos.base import StepLearner
+from rlcore.errors import check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
 
 REWARDS = ("env", "failure")
@@ -55,12 +56,10 @@ class ActorCriticConfig(RBFConfig):
         require(self.reward in REWARDS, "reward", self.reward, f"one of {list(REWARDS)}")
 
 
-class ActorCritic:
+class ActorCritic(StepLearner):
+    actions = "continuous"
+
     def __init__(self, config: ActorCriticConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
-        if not isinstance(action_space, gym.spaces.Box):
-            raise ConfigError(
-                "env.actions", "discrete", "algo=actor_critic needs continuous actions: use env.actions=continuous"
-            )
         self.config = config
         self.low, self.high = action_space.low.astype(np.float64), action_space.high.astype(np.float64)
         self.rbf = RBFFeatures.from_config(config, observation_space.shape[0])

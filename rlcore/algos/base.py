@@ -1,12 +1,28 @@
-"""The protocol every step-based or batch learner follows, and what they share.
+"""The learner contract: two base classes that every algorithm derives from, and what they share.
 
-The trainer drives a learner like this (one *iteration*)::
+A learner declares what it is and what it needs as class attributes, which ``rlcore.run.build``,
+the trainer and evaluation read (nothing probes for methods):
+
+* ``kind``: ``"step"`` (:class:`StepLearner`) or ``"episodic"`` (:class:`EpisodicLearner`);
+* ``actions``: the action space it needs, ``"discrete"`` or ``"continuous"``;
+* ``observations``: ``"continuous"`` (a Box) or ``"any"`` (a Discrete one too);
+* ``env_model``: ``"required"``, ``"optional"`` (used where the env has one) or ``"none"``: whether
+  it reads the env's transition tables (rlcore/mdp.py), passed as ``env_model=``.
+
+The trainer drives a step-based or batch learner like this (one *iteration*)::
 
     for each of trainer.episodes_per_iteration episodes:
-        begin_episode(algo, explore=True)
+        algo.start_episode(explore=True)
         a = algo.act(s, explore=True); step the env; algo.observe(s, a, r, s', terminated)
     losses = algo.update()            # logged as train/<name>
-    ... begin_episode(algo, explore=False); algo.act(s, explore=False)    # greedy evaluation
+    ... algo.start_episode(explore=False); algo.act(s, explore=False)    # greedy evaluation
+
+and an episodic policy-search learner like this::
+
+    tasks = algo.ask()                 # parameter vectors (and exploration) to roll out
+    episodes = rollouts.run(tasks)     # batched across worker processes, one env seed each
+    losses = algo.tell(episodes)       # logged as train/<name>
+    ... greedy evaluation of algo.greedy_parameters()
 
 ``state_dict()`` holds everything needed to resume: networks, collected data, RNG state.
 """
@@ -14,31 +30,111 @@ The trainer drives a learner like this (one *iteration*)::
 from __future__ import annotations
 
 import math
-from typing import Any, Protocol
+from abc import ABC, abstractmethod
+from typing import TYPE_CHECKING, Any, ClassVar
 
+import gymnasium as gym
 import numpy as np
 import torch
 
-from rlcore.errors import TrainingDiverged
+from rlcore.errors import ConfigError, TrainingDiverged
+from rlcore.mdp import model_of
+
+if TYPE_CHECKING:
+    from rlcore.dmp import DMPLayout
+    from rlcore.episode import Episode
+    from rlcore.rollout import PolicyLayout, RolloutTask
 
 
-def begin_episode(algo, explore: bool) -> None:
-    """Tell a learner that keeps per-episode state (an optional ``start_episode(explore)``, as the
-    hierarchical one has) that an episode starts; every caller of ``act`` does this first."""
-    if hasattr(algo, "start_episode"):
-        algo.start_episode(explore)
+class Learner(ABC):
+    """What every learner declares (see the module docstring) and how it is saved."""
 
+    kind: ClassVar[str]
+    actions: ClassVar[str]
+    observations: ClassVar[str] = "continuous"
+    env_model: ClassVar[str] = "none"
 
-class Algorithm(Protocol):
-    def act(self, obs: np.ndarray, explore: bool) -> Any: ...
-
-    def observe(self, obs: np.ndarray, action: Any, reward: float, next_obs: np.ndarray, terminated: bool) -> None: ...
-
-    def update(self) -> dict[str, float]: ...
-
+    @abstractmethod
     def state_dict(self) -> dict[str, Any]: ...
 
+    @abstractmethod
     def load_state_dict(self, state: dict[str, Any]) -> None: ...
+
+
+class StepLearner(Learner):
+    """Learns from transitions (act / observe) and updates once per iteration."""
+
+    kind = "step"
+
+    def start_episode(self, explore: bool) -> None:
+        """Called before the first ``act`` of every episode; a learner with per-episode state
+        (the hierarchical one) starts it here."""
+
+    @abstractmethod
+    def act(self, obs: np.ndarray, explore: bool) -> Any: ...
+
+    @abstractmethod
+    def observe(self, obs: np.ndarray, action: Any, reward: float, next_obs: np.ndarray, terminated: bool) -> None: ...
+
+    @abstractmethod
+    def update(self) -> dict[str, float]: ...
+
+
+class EpisodicLearner(Learner):
+    """Searches over a policy's parameters from whole episodes (ask / tell)."""
+
+    kind = "episodic"
+    actions = "continuous"
+    layout: PolicyLayout | DMPLayout
+
+    @abstractmethod
+    def ask(self) -> list[RolloutTask]: ...
+
+    @abstractmethod
+    def tell(self, episodes: list[Episode]) -> dict[str, float]: ...
+
+    @abstractmethod
+    def greedy_parameters(self) -> np.ndarray: ...
+
+
+def check_learner_fits_env(learner: type[Learner], name: str, env: gym.Env) -> None:
+    """Refuse an env whose model or spaces the learner's declarations rule out (one ConfigError)."""
+    env_id = env.spec.id if env.spec is not None else type(env.unwrapped).__name__
+    if learner.env_model == "required" and model_of(env.unwrapped) is None:
+        raise ConfigError("env", env_id, f"algo={name} needs the env's transition tables: use env=gridworld")
+    if learner.actions == "discrete" and not isinstance(env.action_space, gym.spaces.Discrete):
+        raise ConfigError("env.actions", "continuous", f"algo={name} needs discrete actions: use env.actions=discrete")
+    if learner.actions == "continuous" and not isinstance(env.action_space, gym.spaces.Box):
+        raise ConfigError(
+            "env.actions", "discrete", f"algo={name} needs continuous actions: use env.actions=continuous"
+        )
+    if learner.observations == "continuous" and not isinstance(env.observation_space, gym.spaces.Box):
+        raise ConfigError("env", env_id, f"algo={name} needs continuous observations; {env_id} has discrete states")
+
+
+class GreedyPolicy:
+    """A trained learner's greedy policy, obs -> action; ``reset()`` before each new episode.
+
+    An episodic learner's is its mean parameters through its layout (a DMP restarts its clock at
+    ``reset``), with float32 actions as the rollouts give the env; a step-based learner's is
+    ``act(obs, explore=False)`` after ``start_episode(explore=False)``, as in the trainer.
+    """
+
+    def __init__(self, learner: Learner):
+        self.learner = learner
+        self.reset()
+
+    def reset(self) -> None:
+        learner = self.learner
+        if learner.kind == "episodic":
+            parameters_policy = learner.layout.policy(learner.greedy_parameters())
+            self._act = lambda obs: np.asarray(parameters_policy(obs), dtype=np.float32)
+        else:
+            learner.start_episode(explore=False)
+            self._act = lambda obs: learner.act(obs, explore=False)
+
+    def __call__(self, obs: np.ndarray) -> Any:
+        return self._act(obs)
 
 
 def check_finite_losses(losses: dict[str, float]) -> None:

@@ -17,9 +17,11 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import EpisodicLearner
 from rlcore.algos.episodic import PolicySearchConfig, episode_returns, initial_parameters, policy_layout
+from rlcore.episode import Episode
 from rlcore.errors import require
-from rlcore.rollout import Episode, RolloutTask
+from rlcore.rollout import RolloutTask
 
 with warnings.catch_warnings():  # cma warns on import when matplotlib (its optional plotting) is missing
     warnings.filterwarnings("ignore", message="Could not import matplotlib")
@@ -38,7 +40,7 @@ class CMAESConfig(PolicySearchConfig):
         require(self.sigma0 > 0, "sigma0", self.sigma0, "sigma0 > 0")
 
 
-class CMAES:
+class CMAES(EpisodicLearner):
     def __init__(self, config: CMAESConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.layout = policy_layout(config, observation_space, action_space)

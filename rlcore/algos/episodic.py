@@ -1,11 +1,6 @@
-"""The protocol of episodic policy search, and the settings its algorithms share.
+"""What episodic policy search shares: the policy settings, layouts and initial parameters.
 
-The trainer drives an episodic learner like this (one *iteration*)::
-
-    tasks = algo.ask()                 # parameter vectors (and exploration) to roll out
-    episodes = rollouts.run(tasks)     # batched across worker processes, one env seed each
-    losses = algo.tell(episodes)       # logged as train/<name>
-    ... greedy evaluation of algo.greedy_parameters()
+The learners derive from :class:`~rlcore.algos.base.EpisodicLearner` (ask / tell).
 
 Policies are linear (``policy=linear``: a = W s + b, the paper's controller with no hidden
 layer), tanh MLPs (``policy=mlp``), given as one flat parameter vector (rlcore/rollout.py), or
@@ -16,14 +11,14 @@ weights start from an imitation of the environment's demonstration.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol
 
 import gymnasium as gym
 import numpy as np
 
 from rlcore.dmp import DEMONSTRATIONS, DMPLayout, DynamicMotorPrimitives
-from rlcore.errors import ConfigError, check_hidden_layers, require
-from rlcore.rollout import Episode, PolicyLayout, RolloutTask
+from rlcore.episode import Episode
+from rlcore.errors import check_hidden_layers, require
+from rlcore.rollout import PolicyLayout
 
 POLICIES = ("linear", "mlp", "dmp")
 
@@ -49,27 +44,9 @@ class PolicySearchConfig:
         )
 
 
-class EpisodicAlgorithm(Protocol):
-    layout: PolicyLayout | DMPLayout
-
-    def ask(self) -> list[RolloutTask]: ...
-
-    def tell(self, episodes: list[Episode]) -> dict[str, float]: ...
-
-    def greedy_parameters(self) -> np.ndarray: ...
-
-    def state_dict(self) -> dict[str, Any]: ...
-
-    def load_state_dict(self, state: dict[str, Any]) -> None: ...
-
-
 def policy_layout(
     config: PolicySearchConfig, observation_space: gym.Space, action_space: gym.Space
 ) -> PolicyLayout | DMPLayout:
-    if not isinstance(action_space, gym.spaces.Box):
-        raise ConfigError(
-            "env.actions", "discrete", f"algo={config.name} needs continuous actions: use env.actions=continuous"
-        )
     if config.policy == "dmp":
         return dmp_layout(config, observation_space, action_space)
     hidden = tuple(config.hidden) if config.policy == "mlp" else ()

@@ -20,9 +20,11 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import EpisodicLearner
 from rlcore.algos.episodic import PolicySearchConfig, episode_returns, initial_parameters, policy_layout
+from rlcore.episode import Episode
 from rlcore.errors import require
-from rlcore.rollout import Episode, RolloutTask
+from rlcore.rollout import RolloutTask
 
 
 def regression_gradient(perturbations: np.ndarray, returns: np.ndarray) -> tuple[np.ndarray, float]:
@@ -46,7 +48,7 @@ class FDConfig(PolicySearchConfig):
         require(self.step_size > 0, "step_size", self.step_size, "step_size > 0")
 
 
-class FD:
+class FD(EpisodicLearner):
     def __init__(self, config: FDConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.layout = policy_layout(config, observation_space, action_space)

@@ -61,8 +61,9 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import StepLearner
 from rlcore.discretizer import StateDiscretizer, check_boxes
-from rlcore.errors import ConfigError, check_discount, require
+from rlcore.errors import check_discount, require
 from rlcore.features import RBFFeatures, check_grid
 
 
@@ -168,14 +169,12 @@ class HierarchicalConfig:
         )
 
 
-class Hierarchical:
+class Hierarchical(StepLearner):
     """Upper-level Q-learning over sub-goals, lower-level RBF actor-critics reaching them."""
 
+    actions = "continuous"
+
     def __init__(self, config: HierarchicalConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
-        if not isinstance(action_space, gym.spaces.Box):
-            raise ConfigError(
-                "env.actions", "discrete", "algo=hierarchical needs continuous actions: use env.actions=continuous"
-            )
         obs_dim = observation_space.shape[0]
         require(
             len(config.bins) == obs_dim,

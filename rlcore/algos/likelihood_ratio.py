@@ -13,10 +13,12 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import EpisodicLearner
 from rlcore.algos.episodic import PolicySearchConfig, episode_returns, initial_parameters, policy_layout
+from rlcore.episode import Episode
 from rlcore.errors import require
 from rlcore.likelihood import score_vectors
-from rlcore.rollout import EXPLORATIONS, Episode, Exploration, RolloutTask
+from rlcore.rollout import EXPLORATIONS, Exploration, RolloutTask
 
 
 @dataclass
@@ -44,7 +46,7 @@ class NaturalGradientConfig(LikelihoodRatioConfig):
     sigma0: float = 1.0
 
 
-class LikelihoodRatioMethod:
+class LikelihoodRatioMethod(EpisodicLearner):
     """Rolls out the Gaussian policy and steps along ``self.gradient(psi, returns)``."""
 
     def __init__(self, config: LikelihoodRatioConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):

@@ -25,7 +25,8 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from rlcore.errors import ConfigError, check_discount, require
+from rlcore.algos.base import StepLearner
+from rlcore.errors import check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
 
 
@@ -53,10 +54,10 @@ def lstdq(features: np.ndarray, rewards: np.ndarray, next_features: np.ndarray, 
     return np.linalg.solve(a_matrix, features.T @ rewards)
 
 
-class LSPI:
+class LSPI(StepLearner):
+    actions = "discrete"
+
     def __init__(self, config: LSPIConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
-        if not isinstance(action_space, gym.spaces.Discrete):
-            raise ConfigError("env.actions", "continuous", "algo=lspi needs discrete actions: use env.actions=discrete")
         self.config = config
         self.n_actions = int(action_space.n)
         self.rbf = RBFFeatures.from_config(config, observation_space.shape[0])

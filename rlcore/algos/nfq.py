@@ -23,9 +23,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from rlcore.algos.base import check_finite_weights
+from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
-from rlcore.errors import ConfigError, check_discount, check_hidden_layers, check_input_scale, require
+from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
 from rlcore.fitting import minimise_rprop
 from rlcore.networks import ACTIVATIONS, Standardizer, mlp
 
@@ -57,12 +57,12 @@ class NFQConfig:
         check_input_scale(self.input_scale)
 
 
-class NFQ:
+class NFQ(StepLearner):
     """NFQ with an epsilon-greedy behaviour policy."""
 
+    actions = "discrete"
+
     def __init__(self, config: NFQConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
-        if not isinstance(action_space, gym.spaces.Discrete):
-            raise ConfigError("env.actions", "continuous", "algo=nfq needs discrete actions: use env.actions=discrete")
         self.config = config
         self.n_actions = int(action_space.n)
         obs_dim = observation_space.shape[0]

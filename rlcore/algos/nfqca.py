@@ -25,9 +25,9 @@ import numpy as np
 import torch
 from torch import nn
 
-from rlcore.algos.base import check_finite_weights
+from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
-from rlcore.errors import ConfigError, check_discount, check_hidden_layers, check_input_scale, require
+from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
 from rlcore.fitting import minimise_rprop
 from rlcore.networks import ACTIVATIONS, Standardizer, mlp
 
@@ -96,14 +96,12 @@ class Critic(nn.Module):
         return self.net(torch.cat([self.standardizer(obs), action], dim=-1)).squeeze(-1)
 
 
-class NFQCA:
+class NFQCA(StepLearner):
     """NFQCA with Gaussian exploration noise on the actor's action."""
 
+    actions = "continuous"
+
     def __init__(self, config: NFQCAConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
-        if not isinstance(action_space, gym.spaces.Box):
-            raise ConfigError(
-                "env.actions", "discrete", "algo=nfqca needs continuous actions: use env.actions=continuous"
-            )
         self.config = config
         obs_dim, action_dim = observation_space.shape[0], action_space.shape[0]
         self.low, self.high = action_space.low, action_space.high

@@ -20,9 +20,11 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import EpisodicLearner
 from rlcore.algos.episodic import PolicySearchConfig, episode_returns, initial_parameters, policy_layout
+from rlcore.episode import Episode
 from rlcore.errors import require
-from rlcore.rollout import Episode, RolloutTask
+from rlcore.rollout import RolloutTask
 
 
 @dataclass
@@ -48,7 +50,7 @@ class PGPEConfig(PolicySearchConfig):
         require(0 <= self.baseline_decay < 1, "baseline_decay", self.baseline_decay, "0 <= baseline_decay < 1")
 
 
-class PGPE:
+class PGPE(EpisodicLearner):
     def __init__(self, config: PGPEConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.layout = policy_layout(config, observation_space, action_space)

@@ -22,18 +22,11 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
-from rlcore.algos.value_iteration import TabularModel, action_values, require_model
+from rlcore.algos.base import StepLearner
 from rlcore.errors import require
+from rlcore.mdp import action_values, evaluate_policy, model_of
 
 IMPROVEMENT_TOLERANCE = 1e-12
-
-
-def evaluate_policy(model: TabularModel, policy: np.ndarray, gamma: float) -> np.ndarray:
-    """V_pi from (I - gamma P_pi) V = R_pi; terminal states are absorbing with zero reward."""
-    states = np.arange(len(policy))
-    transitions = model.transitions[states, policy]
-    rewards = model.rewards[states, policy]
-    return np.linalg.solve(np.eye(len(policy)) - gamma * transitions, rewards)
 
 
 @dataclass
@@ -47,10 +40,12 @@ class PolicyIterationConfig:
         require(self.max_iterations >= 1, "max_iterations", self.max_iterations, "max_iterations >= 1")
 
 
-class PolicyIteration:
+class PolicyIteration(StepLearner):
     """Solves the env's MDP in ``update()``; acts greedily on the result."""
 
-    uses_env_model = True
+    actions = "discrete"
+    observations = "any"
+    env_model = "required"
 
     def __init__(
         self,
@@ -61,7 +56,7 @@ class PolicyIteration:
         env_model: gym.Env | None = None,
     ):
         self.config = config
-        self.model = require_model(env_model, config.name)
+        self.model = model_of(env_model)
         self.values = np.zeros(len(self.model.terminal))
         self.policy = np.zeros(len(self.model.terminal), dtype=np.int64)
 

@@ -33,10 +33,12 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore.algos.base import EpisodicLearner
 from rlcore.algos.episodic import PolicySearchConfig, initial_parameters, policy_layout
 from rlcore.dmp import DMPLayout
+from rlcore.episode import Episode
 from rlcore.errors import require
-from rlcore.rollout import Episode, RolloutTask
+from rlcore.rollout import RolloutTask
 
 
 @dataclass
@@ -70,7 +72,7 @@ def power_update(
     return theta + numerator / (denominator + 1e-10)
 
 
-class PoWER:
+class PoWER(EpisodicLearner):
     def __init__(self, config: PoWERConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.layout = policy_layout(config, observation_space, action_space)

@@ -18,9 +18,10 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
-from rlcore.algos.value_iteration import model_of, solve_values
+from rlcore.algos.base import StepLearner
 from rlcore.discretizer import StateDiscretizer, check_boxes
-from rlcore.errors import ConfigError, check_discount, require
+from rlcore.errors import check_discount, require
+from rlcore.mdp import model_of, solve_values
 
 OPTIMAL_VALUES_TOLERANCE = 1e-10
 OPTIMAL_VALUES_MAX_SWEEPS = 100_000
@@ -43,19 +44,17 @@ class TabularConfig:
         check_boxes(self.bins, self.low, self.high)
 
 
-class TabularLearner:
+class TabularLearner(StepLearner):
     """A Q table over discrete (or discretised) states and discrete actions, epsilon-greedy."""
 
-    uses_env_model = True  # only to report the value error against V*, where the env has a model
+    actions = "discrete"
+    observations = "any"
+    env_model = "optional"  # only to report the value error against V*, where the env has a model
 
     def __init__(
         self, config: TabularConfig, observation_space: gym.Space, action_space: gym.Space, seed: int, env_model=None
     ):
         name = config.name
-        if not isinstance(action_space, gym.spaces.Discrete):
-            raise ConfigError(
-                "env.actions", "continuous", f"algo={name} needs discrete actions: use env.actions=discrete"
-            )
         if isinstance(observation_space, gym.spaces.Discrete):
             require(not config.bins, "algo.bins", list(config.bins), "no discretizer for a discrete observation space")
             self.discretizer, n_states = None, int(observation_space.n)

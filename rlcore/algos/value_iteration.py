@@ -8,65 +8,21 @@ changing, then act greedily::
     until    max_s |change| < tolerance
     pi(s) = argmax_a [ R(s, a) + gamma * sum_s' P(s, a, s') V(s') ]
 
-The model (``transitions[s, a, s']``, ``rewards[s, a]``, ``terminal[s]``) is read from the env,
-e.g. ``rlcore/GridWorld-v0``. The first ``update()`` solves the MDP; the trainer then evaluates
+The model (rlcore/mdp.py: ``transitions[s, a, s']``, ``rewards[s, a]``, ``terminal[s]``) is read
+from the env, e.g. ``rlcore/GridWorld-v0``. The first ``update()`` solves the MDP; the trainer then evaluates
 the greedy policy as for any learner.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import NamedTuple
 
 import gymnasium as gym
 import numpy as np
 
-from rlcore.errors import ConfigError, check_discount, require
-
-
-class TabularModel(NamedTuple):
-    """A finite MDP: P[s, a, s'], expected reward R[s, a], and which states are terminal."""
-
-    transitions: np.ndarray
-    rewards: np.ndarray
-    terminal: np.ndarray
-
-
-def model_of(env: gym.Env | None) -> TabularModel | None:
-    """The env's tables, if it exposes them (as ``rlcore/GridWorld-v0`` does); else None."""
-    if env is None or not all(hasattr(env, key) for key in TabularModel._fields):
-        return None
-    return TabularModel(env.transitions, env.rewards, env.terminal)
-
-
-def require_model(env: gym.Env | None, algo_name: str) -> TabularModel:
-    model = model_of(env)
-    if model is None:
-        env_id = getattr(getattr(env, "spec", None), "id", type(env).__name__)
-        raise ConfigError("env", env_id, f"algo={algo_name} needs the env's transition tables: use env=gridworld")
-    return model
-
-
-def action_values(model: TabularModel, values: np.ndarray, gamma: float) -> np.ndarray:
-    """Q(s, a) = R(s, a) + gamma * sum_s' P(s, a, s') V(s'), zero at terminal states."""
-    q = model.rewards + gamma * model.transitions @ values
-    q[model.terminal] = 0.0
-    return q
-
-
-def solve_values(
-    model: TabularModel, gamma: float, tolerance: float, max_sweeps: int, values: np.ndarray | None = None
-) -> tuple[np.ndarray, int, float]:
-    """V* by synchronous sweeps of the optimality backup: (values, sweeps done, last max change)."""
-    values = np.zeros(len(model.terminal)) if values is None else values
-    residual = np.inf
-    for sweep in range(1, max_sweeps + 1):
-        backup = action_values(model, values, gamma).max(axis=1)
-        residual = float(np.max(np.abs(backup - values)))
-        values = backup
-        if residual < tolerance:
-            return values, sweep, residual
-    return values, max_sweeps, residual
+from rlcore.algos.base import StepLearner
+from rlcore.errors import check_discount, require
+from rlcore.mdp import action_values, model_of, solve_values
 
 
 @dataclass
@@ -82,16 +38,18 @@ class ValueIterationConfig:
         require(self.max_sweeps >= 1, "max_sweeps", self.max_sweeps, "max_sweeps >= 1")
 
 
-class ValueIteration:
+class ValueIteration(StepLearner):
     """Solves the env's MDP in ``update()``; acts greedily on the result (exploration is not needed)."""
 
-    uses_env_model = True
+    actions = "discrete"
+    observations = "any"
+    env_model = "required"
 
     def __init__(
         self, config: ValueIterationConfig, observation_space, action_space, seed: int, env_model: gym.Env | None = None
     ):
         self.config = config
-        self.model = require_model(env_model, config.name)
+        self.model = model_of(env_model)
         self.values = np.zeros(len(self.model.terminal))
         self.policy = np.zeros(len(self.model.terminal), dtype=np.int64)
 

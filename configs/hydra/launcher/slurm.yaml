@@ -1,7 +1,7 @@
 # An example SLURM set-up, on top of hydra-submitit-launcher's submitit_slurm: edit the partition
 # and resources for your cluster, then
 #   python train.py -m hydra/launcher=slurm algo=fd,cmaes seed='range(20)'
-#   python train.py experiment=bocsi_csato hydra/launcher=slurm
+#   python train.py -m experiment=bocsi_csato hydra/launcher=slurm
 # Each job is one SLURM array task. A job that is preempted or hits its time limit is requeued
 # (up to max_num_timeout times) and continues from the checkpoint in its run directory.
 defaults:

@@ -1,0 +1,1 @@
+"""The Hydra configs of rlcore (installed as package data; ``python train.py --help`` lists them)."""
