@@ -30,7 +30,7 @@ lint: $(STAMP)
 	$(PYTHON) -m ruff check .
 	$(PYTHON) -m ruff format --check .
 
-# Every benchmark of the README, one run at a time (about three hours on 2 cores); the peers'
+# Every benchmark of the README and docs/, one run at a time (about three hours on 2 cores); the peers'
 # comparison needs the [peers] extra: make peers.
 bench: $(STAMP)
 	$(PYTHON) scripts/bench_env.py
@@ -51,7 +51,7 @@ bench: $(STAMP)
 	for algo in enac npg; do \
 		$(PYTHON) scripts/bench_learning.py algo=$$algo trainer.max_episodes=2000 trainer.rollout_workers=1 --seeds 20 || exit 1; \
 	done
-	$(PYTHON) scripts/bench_gridworld.py --seeds 10 --episodes 3000
+	$(PYTHON) scripts/bench_gridworld.py --seeds 20 --episodes 5000
 	$(PYTHON) scripts/bench_learning.py experiment=qlearning_cartpole trainer.max_episodes=3000 --seeds 20
 	for algo in power cmaes fd enac; do \
 		$(PYTHON) scripts/bench_learning.py experiment=$${algo}_ball_in_cup --seeds 10 || exit 1; \

@@ -11,5 +11,5 @@ algo:
   demonstration_trials: 20
   # the default grid and the swing's two postures off it, hip 2.6 and knee -1.0: 20 sub-goals
   subgoal_grid: [[0.0, 1.6, 2.6, 3.0], [0.0, -0.5, -1.0, -1.6, -2.6]]
-  # less velocity feedback than the default 0.3, which limit-cycles upright (README, the stand-up results)
+  # less velocity feedback than the default 0.3, which limit-cycles upright (docs/standup.md, the results)
   servo_damping: 0.25
