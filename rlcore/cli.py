@@ -15,6 +15,7 @@ import logging
 import math
 import re
 import shutil
+import signal
 import sys
 from pathlib import Path
 
@@ -262,7 +263,9 @@ def run_job(run, cfg, run_dir: Path, multirun: bool = False) -> float:
     except ConfigError as error:
         message, status = str(error), EXIT_BAD_INPUT
     except TrainingDiverged as error:
-        message = f"training diverged: {error}; the last good checkpoint is kept in {run_dir}"
+        checkpoint = run_dir / "checkpoint.pt"
+        kept = "the last good checkpoint is kept" if checkpoint.exists() else "no checkpoint was written"
+        message = f"training diverged: {error}; {kept} in {run_dir}"
         status = EXIT_DIVERGED
     except KeyboardInterrupt:
         fail(f"interrupted; run again with hydra.run.dir={run_dir} to resume", EXIT_INTERRUPTED)
@@ -281,8 +284,14 @@ def hydra_job(cfg: DictConfig) -> float:
     return objective
 
 
+def interrupt(signum, frame) -> None:
+    """SIGTERM ends a run as Ctrl-C does: its workers are closed and it resumes from its checkpoint."""
+    raise KeyboardInterrupt
+
+
 def main() -> None:
     """``rlcore-train [-m] [key=value ...]``: check the command line, then let Hydra run it."""
+    signal.signal(signal.SIGTERM, interrupt)
     preflight(sys.argv[1:])
     OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
     hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name="train")(hydra_job)()

@@ -5,6 +5,10 @@ processes (``workers=2`` uses both cores of a 2-core machine); ``workers=1`` run
 this process. Each episode carries its own environment seed and exploration seed, so the returns
 do not depend on how episodes are split across workers.
 
+A process that is itself a pool's worker (a job of Hydra's joblib launcher, say) rolls out in
+this process instead, and says so once: its children could not be started there, and its cores
+are the pool's already. The workers exit as soon as their parent dies, even by ``kill -9``.
+
 Policies are evaluated here in numpy from the flat vector (``PolicyLayout``), so that worker
 processes need neither torch nor a copy of a network: the layout is the one of
 ``torch.nn.utils.parameters_to_vector`` on the matching torch module (rlcore/policies.py).
@@ -16,7 +20,10 @@ Exploration (seed 000 p.21, p.29), per episode:
 
 from __future__ import annotations
 
+import logging
 import multiprocessing
+import os
+import threading
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
@@ -27,6 +34,7 @@ import rlcore.envs  # noqa: F401  (registers the rlcore/* environments, also in 
 from rlcore.episode import Episode, run_episode
 
 EXPLORATIONS = ("gaussian", "sde")
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -129,8 +137,15 @@ _worker_layout: PolicyLayout | None = None
 
 def _init_worker(env_id: str, env_kwargs: dict, layout: PolicyLayout) -> None:
     global _worker_env, _worker_layout
+    _exit_with_parent()
     _worker_env = gym.make(env_id, **env_kwargs)
     _worker_layout = layout
+
+
+def _exit_with_parent() -> None:
+    """End this worker as soon as the process that started it is gone."""
+    parent = multiprocessing.parent_process()
+    threading.Thread(target=lambda: (parent.join(), os._exit(0)), daemon=True).start()
 
 
 def _run_chunk(tasks: list[RolloutTask]) -> list[Episode]:
@@ -145,7 +160,10 @@ class Rollouts:
         self.workers = workers
         self._pool = None
         self._env = gym.make(env_id, **env_kwargs)
-        if workers > 1:
+        if workers > 1 and multiprocessing.parent_process() is not None:
+            log.info(f"rollouts run in this process: it is a pool's worker itself (rollout_workers={workers} unused)")
+            self.workers = 1
+        if self.workers > 1:
             self._pool = ProcessPoolExecutor(
                 max_workers=workers - 1,
                 mp_context=multiprocessing.get_context("spawn"),

@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import os
@@ -144,28 +145,26 @@ def run(cfg: DictConfig, run_dir: Path) -> float:
     torch.set_num_threads(experiment.trainer.torch_threads)
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)
-    rollouts = None
-    if algo.kind == "episodic":
-        rollouts = Rollouts(
-            experiment.env.id, experiment.env.make_kwargs(), algo.layout, experiment.trainer.rollout_workers
-        )
-    trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed, rollouts, identity)
-    resume_step = None
-    if trainer.checkpoint_path.exists():
-        trainer.load_checkpoint()
-        resume_step = trainer.progress.steps
-        log.info(f"resuming from {trainer.checkpoint_path} at episode {trainer.progress.episodes}")
-    logger = RunLogger(run_dir, resume_step)
-    if resume_step is None:
-        logger.log_hparams(flat_hparams(cfg), HPARAM_METRICS)
-    try:
+    with contextlib.ExitStack() as closing:  # every exit path closes the envs, the workers and the logger
+        closing.callback(env.close)
+        closing.callback(eval_env.close)
+        rollouts = None
+        if algo.kind == "episodic":
+            rollouts = Rollouts(
+                experiment.env.id, experiment.env.make_kwargs(), algo.layout, experiment.trainer.rollout_workers
+            )
+            closing.callback(rollouts.close)
+        trainer = Trainer(env, eval_env, algo, experiment.trainer, run_dir, experiment.seed, rollouts, identity)
+        resume_step = None
+        if trainer.checkpoint_path.exists():
+            trainer.load_checkpoint()
+            resume_step = trainer.progress.steps
+            log.info(f"resuming from {trainer.checkpoint_path} at episode {trainer.progress.episodes}")
+        logger = RunLogger(run_dir, resume_step)
+        closing.callback(logger.close)
+        if resume_step is None:
+            logger.log_hparams(flat_hparams(cfg), HPARAM_METRICS)
         progress = trainer.fit(logger)
-    finally:
-        logger.close()
-        env.close()
-        eval_env.close()
-        if rollouts is not None:
-            rollouts.close()
 
     summary = {
         "algo": experiment.algo.name,

@@ -106,7 +106,10 @@ def test_finished_run_is_not_run_again(uninterrupted):
     assert read_summary(uninterrupted) == before
 
 
-def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch, capsys):
+@pytest.mark.parametrize(
+    "diverging_update,kept", [(3, "the last good checkpoint is kept"), (1, "no checkpoint was written")]
+)
+def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch, capsys, diverging_update, kept):
     from hydra import compose, initialize_config_dir
 
     from rlcore.algos.nfq import NFQ
@@ -119,7 +122,7 @@ def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkey
 
     def update_that_diverges(self):
         calls.append(1)
-        if len(calls) == 3:
+        if len(calls) == diverging_update:
             self.buffer.rewards[:] = float("nan")
         return real_update(self)
 
@@ -134,7 +137,11 @@ def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkey
     assert exit_info.value.code == 3
     err = capsys.readouterr().err
     assert err.startswith("error: training diverged: train/q_loss became nan") and str(run_dir) in err
-    assert iterations_in_checkpoint(run_dir) == 2
+    assert f"; {kept} in {run_dir}" in err  # the message says whether a checkpoint exists
+    if diverging_update > 1:
+        assert iterations_in_checkpoint(run_dir) == diverging_update - 1
+    else:
+        assert not (run_dir / "checkpoint.pt").exists()
     assert not (run_dir / "summary.json").exists()
 
 

@@ -1,0 +1,113 @@
+"""Rollout worker processes never outlive their run, and never break a sweep.
+
+Every process a test starts carries a tag in its environment, which its children inherit, so the
+processes it left behind can be found in /proc whoever their parent is now.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+import uuid
+from pathlib import Path
+
+import pytest
+
+from .conftest import ROOT, read_summary, train_command
+
+# CMA-ES with its default two rollout processes, for longer than the test waits
+LONG_CMAES = ["algo=cmaes", "trainer.max_episodes=100000", "trainer.stop_when_solved=false"]
+
+
+def tagged_environment() -> tuple[dict, str]:
+    tag = uuid.uuid4().hex
+    return {**os.environ, "RLCORE_TEST_TAG": tag, "PYTHONHASHSEED": "0"}, tag
+
+
+def tagged_processes(tag: str) -> list[int]:
+    """The live processes whose environment holds ``tag``."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if not proc.name.isdigit():
+            continue
+        try:
+            environ = (proc / "environ").read_bytes()
+            state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+        except OSError:  # gone, or not ours to read
+            continue
+        if f"RLCORE_TEST_TAG={tag}".encode() in environ.split(b"\0") and state != "Z":
+            found.append(int(proc.name))
+    return found
+
+
+def wait_until_gone(tag: str, seconds: float = 10.0) -> list[int]:
+    deadline = time.monotonic() + seconds
+    while (left := tagged_processes(tag)) and time.monotonic() < deadline:
+        time.sleep(0.2)
+    return left
+
+
+def start_and_wait_for_workers(run_dir: Path, tag_env: dict, tag: str) -> subprocess.Popen:
+    """A long CMA-ES run, once its rollout worker is up (three tagged processes or more: the run,
+    its worker, and multiprocessing's resource tracker)."""
+    process = subprocess.Popen(
+        train_command(run_dir, *LONG_CMAES),
+        cwd=ROOT,
+        env=tag_env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # Ctrl-C as in a terminal
+    )
+    deadline = time.monotonic() + 60
+    while len(tagged_processes(tag)) < 3 or not (run_dir / "checkpoint.pt").exists():
+        assert process.poll() is None and time.monotonic() < deadline, process.communicate()
+        time.sleep(0.2)
+    return process
+
+
+def test_a_finished_run_leaves_no_process(run_dir):
+    environment, tag = tagged_environment()
+    command = train_command(run_dir, "algo=cmaes", "trainer.max_episodes=40", "trainer.rollout_workers=2")
+    subprocess.run(command, cwd=ROOT, env=environment, check=True, capture_output=True)
+    assert read_summary(run_dir)["total_episodes"] >= 40
+    assert wait_until_gone(tag) == []
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["sigterm", "ctrl-c"])
+def test_a_stopped_run_closes_its_workers_and_says_how_to_resume(run_dir, sig):
+    environment, tag = tagged_environment()
+    process = start_and_wait_for_workers(run_dir, environment, tag)
+    process.send_signal(sig)
+    _, err = process.communicate(timeout=60)
+    assert process.returncode == 130
+    last_line = err.decode().strip().splitlines()[-1]
+    assert last_line == f"error: interrupted; run again with hydra.run.dir={run_dir} to resume"
+    assert wait_until_gone(tag) == []
+
+
+def test_workers_exit_when_their_parent_is_killed(run_dir):
+    """kill -9 of the run alone (not its process group): its worker notices and exits."""
+    environment, tag = tagged_environment()
+    process = start_and_wait_for_workers(run_dir, environment, tag)
+    process.kill()
+    process.wait()
+    assert wait_until_gone(tag) == []
+
+
+def test_the_readme_parallel_sweep_runs_with_the_default_rollout_workers(tmp_path):
+    """Jobs of the joblib launcher are a pool's workers: they roll out in-process and say so."""
+    sweep = tmp_path / "sweep"
+    environment, tag = tagged_environment()
+    command = [sys.executable, "train.py", "-m", "algo=fd,cmaes", "seed=range(2)", "hydra/launcher=joblib"]
+    command += ["trainer.max_episodes=16", "trainer.progress=false", f"hydra.sweep.dir={sweep}"]
+    result = subprocess.run(command, cwd=ROOT, env=environment, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert "Traceback" not in result.stderr
+    jobs = [p for p in sweep.iterdir() if p.is_dir() and not p.name.startswith(".")]
+    assert len(jobs) == 4 and all((job / "summary.json").exists() for job in jobs)
+    for job in jobs:
+        assert "rollouts run in this process" in (job / "train.log").read_text()
+    assert wait_until_gone(tag) == []
