@@ -133,10 +133,42 @@ def sweep_choices(key: str, value: str) -> list[str]:
     sweep = override.value()
     if isinstance(sweep, IntervalSweep):  # Optuna samples floats from an interval (ints: range or choice)
         return [f"{name}={sweep.start}", f"{name}={sweep.end}"]
-    values = list(override.sweep_string_iterator())
+    try:
+        values = list(override.sweep_string_iterator())
+    except ValueError as error:  # range(0, 10, 0)
+        raise BadInput(f"{text} is not a sweep Hydra can expand: {error}") from None
+    if not values:
+        raise BadInput(f"{text} is a sweep over no values")
     if isinstance(sweep, RangeSweep):
         values = list(dict.fromkeys([values[0], values[-1]]))
     return [f"{name}={v}" for v in values]
+
+
+def check_group_choices(overrides: list[str]) -> None:
+    """A group override names an option (``algo=nfqca``), not null or a number; a key is not empty."""
+    groups = config_groups()
+    for text, override in zip(overrides, OverridesParser.create().parse_overrides(overrides), strict=True):
+        group = override.key_or_group
+        if not group:
+            raise BadInput(f"{text} is not an override: write key=value, e.g. seed=3")
+        is_group = group in groups or group.startswith("hydra/")
+        if is_group and not override.is_sweep_override() and not isinstance(override.value(), str):
+            options = ", ".join(group_options(group)) if group in groups else "see --hydra-help"
+            raise BadInput(f"{text} is not allowed; {group} takes an option's name: choose one of: {options}")
+
+
+def _into_a_list(overrides: list[str]) -> str | None:
+    """The override whose key goes into a list by a name (``algo.critic_hidden.foo=1``), if any."""
+    keep = [o for o in overrides if o.split("=")[0] in config_groups()]
+    cfg = compose("train", overrides=keep)
+    for text in overrides:
+        parts = text.split("=", 1)[0].lstrip("+~").split(".")
+        for depth in range(1, len(parts)):
+            node = OmegaConf.select(cfg, ".".join(parts[:depth]), default=None)
+            if OmegaConf.is_list(node) and not parts[depth].isdigit():
+                parent = ".".join(parts[:depth])
+                return f"{text} is not allowed; {parent} is a list: set it whole, e.g. {parent}=[...]"
+    return None
 
 
 def sweep_combinations(swept: dict[str, str], fixed: list[str]) -> list[list[str]]:
@@ -187,6 +219,8 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
     register_schemas()
     try:
         swept, fixed = split_overrides(overrides)
+        with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+            check_group_choices(overrides)
         first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
     except HydraException as error:
         raise BadInput(str(error).splitlines()[0]) from None
@@ -209,6 +243,8 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
             raise
         except (HydraException, OmegaConfBaseException) as error:
             raise BadInput(describe(error, first)) from None
+        except ValueError as error:
+            raise BadInput(_into_a_list(first) or str(error).splitlines()[0]) from None
         for combination in combinations:
             try:
                 combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
@@ -219,14 +255,44 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
                 raise
             except (HydraException, OmegaConfBaseException) as error:
                 raise BadInput(describe(error, combination)) from None
+            except ValueError as error:
+                raise BadInput(_into_a_list(combination) or str(error).splitlines()[0]) from None
     return cfg
+
+
+def parse_command_line(argv: list[str]):
+    """Hydra's arguments, with a usage error in one line instead of argparse's usage text."""
+    parser = get_args_parser()
+
+    def one_line_error(message: str) -> None:
+        fail(f"{message} (usage: python train.py [-m] [key=value ...]; python train.py --help lists them)")
+
+    parser.error = one_line_error
+    return parser.parse_args(argv)
+
+
+def normalise_command_line(argv: list[str]) -> list[str]:
+    """What Hydra's parser would refuse although it is valid: ``-m`` / ``--multirun`` after an
+    override goes first; a value with non-ASCII characters (``hydra.run.dir=runs/ünï``), which
+    Hydra's override grammar takes only quoted, is quoted."""
+    flags = [arg for arg in argv if arg in ("-m", "--multirun")]
+    rest = []
+    for arg in argv:
+        if arg in flags:
+            continue
+        key, equals, value = arg.partition("=")
+        if equals and not arg.startswith("-") and not value.isascii() and value[:1] not in ("'", '"'):
+            escaped = value.replace("'", "\\'")
+            arg = f"{key}='{escaped}'"
+        rest.append(arg)
+    return flags + rest
 
 
 def preflight(argv: list[str]) -> None:
     """Exit with status 2 and one line on stderr if the command line's config is not valid."""
     register_schemas()
-    args = get_args_parser().parse_args(argv)
-    if args.help or args.hydra_help or args.cfg or args.info or args.shell_completion:
+    args = parse_command_line(argv)
+    if args.help or args.hydra_help or args.shell_completion:
         return
     try:
         cfg = check(args.overrides, args.multirun)
@@ -292,6 +358,7 @@ def interrupt(signum, frame) -> None:
 def main() -> None:
     """``rlcore-train [-m] [key=value ...]``: check the command line, then let Hydra run it."""
     signal.signal(signal.SIGTERM, interrupt)
+    sys.argv[1:] = normalise_command_line(sys.argv[1:])
     preflight(sys.argv[1:])
     OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
     hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name="train")(hydra_job)()

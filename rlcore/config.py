@@ -7,6 +7,7 @@ objects, whose ``__post_init__`` checks ranges, and checks the algorithm against
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -19,6 +20,7 @@ from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
 
 OPTIMIZED_METRICS = ("episodes_to_solve", "final_eval_return")
+MAX_SEED = 2**32 - 1  # numpy's legacy seed range (np.random.seed), which every seed of a job must fit
 
 
 @dataclass
@@ -206,12 +208,17 @@ def validate(cfg: DictConfig) -> Experiment:
     _reject_unknown_keys("", cfg, TrainConfig, ignore={"hydra"})
     groups = {}
     for group in ("algo", "env", "trainer"):
+        _reject_non_finite(group, cfg[group])
         try:
             groups[group] = OmegaConf.to_object(cfg[group])
         except ConfigError as error:
             raise error.under(group) from None
         _reject_unknown_keys(f"{group}.", cfg[group], type(groups[group]))
+    _reject_changed_identity(groups["algo"], groups["env"])
+    require(cfg.seeds_per_job >= 1, "seeds_per_job", cfg.seeds_per_job, "seeds_per_job >= 1")
     require(cfg.seed >= 0, "seed", cfg.seed, "seed >= 0")
+    last_seed = cfg.seed + cfg.seeds_per_job - 1
+    require(last_seed <= MAX_SEED, "seed", cfg.seed, f"seed + seeds_per_job - 1 <= {MAX_SEED} (numpy's seed range)")
     require(
         cfg.optimized_metric in OPTIMIZED_METRICS,
         "optimized_metric",
@@ -226,10 +233,32 @@ def validate(cfg: DictConfig) -> Experiment:
             f"it is a demonstration for env={groups['algo'].demonstration}, not env={groups['env'].name}: "
             "use that env, or algo.policy=linear",
         )
-    require(cfg.seeds_per_job >= 1, "seeds_per_job", cfg.seeds_per_job, "seeds_per_job >= 1")
     return Experiment(
         seed=int(cfg.seed), optimized_metric=cfg.optimized_metric, seeds_per_job=int(cfg.seeds_per_job), **groups
     )
+
+
+def _reject_non_finite(group: str, node: DictConfig) -> None:
+    """No setting of rlcore is meaningful at NaN or infinity: refuse them before any range check,
+    which ``inf`` would pass (``> 0``) and NaN would slip by (every comparison is false)."""
+    for key, value in node.items():
+        is_list = OmegaConf.is_list(value)
+        items = list(value) if is_list else [value]
+        if any(isinstance(item, float) and not math.isfinite(item) for item in items):
+            raise ConfigError(f"{group}.{key}", items if is_list else value, "a finite number (not nan or inf)")
+
+
+def _reject_changed_identity(algo, env) -> None:
+    """``name`` and ``id`` are set by the chosen group file (``algo=...``, ``env=...``), not by hand."""
+    require(
+        ALGORITHMS.get(algo.name, (None, None))[1] is type(algo),
+        "algo.name",
+        algo.name,
+        "choose the algorithm with algo=<name>",
+    )
+    require(ENVIRONMENTS.get(env.name) is type(env), "env.name", env.name, "choose the env with env=<name>")
+    default_id = next(f.default for f in fields(env) if f.name == "id")
+    require(env.id == default_id, "env.id", env.id, f"env={env.name} is {default_id}: choose the env with env=<name>")
 
 
 def _reject_unknown_keys(prefix: str, node: DictConfig, schema: type, ignore: frozenset = frozenset()) -> None:

@@ -11,7 +11,7 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 from rlcore.algos import ALGORITHMS
-from rlcore.cli import CONFIG_DIR, preflight
+from rlcore.cli import CONFIG_DIR, normalise_command_line, preflight
 from rlcore.config import ENVIRONMENTS, TrainerConfig, register_schemas, validate
 from rlcore.run import build
 
@@ -135,6 +135,30 @@ BAD_INPUT = [
     (["experiment=bocsi_csato", "hydra.sweeper.params.bocsi_csato=ql,xx"], "is a sweep"),
     (["-m", "experiment=bocsi_csato", "hydra.sweeper.params.bocsi_csato=ql,xx"], "bocsi_csato=xx is not available"),
     (["seeds_per_job=0"], "seeds_per_job=0 is not allowed; seeds_per_job >= 1"),
+    # the edges: seeds numpy cannot take, empty sweeps, group overrides that are no names, keys set
+    # by the group files, settings into a list by name, non-finite numbers, argparse's errors
+    (["seed=4294967296"], "seed=4294967296 is not allowed; seed + seeds_per_job - 1 <= 4294967295"),
+    (["seed=4294967295", "seeds_per_job=2"], "seed + seeds_per_job - 1 <= 4294967295"),
+    (["seed=" + "9" * 2000], "(numpy's seed range)"),
+    (["-m", "seed=range(0)"], "seed=range(0) is a sweep over no values"),
+    (["-m", "seed=range(0,10,0)"], "seed=range(0,10,0) is not a sweep Hydra can expand"),
+    (["algo=null"], "algo=null is not allowed; algo takes an option's name: choose one of: actor_critic,"),
+    (["env=1"], "env=1 is not allowed; env takes an option's name"),
+    (["=1"], "=1 is not an override: write key=value"),
+    (["algo.critic_hidden.foo=1"], "algo.critic_hidden is a list: set it whole"),
+    (["env.id=foo"], "env.id='foo' is not allowed; env=cartpole is rlcore/CartPole-v0"),
+    (["env.id=CartPole-v1"], "env.id='CartPole-v1' is not allowed"),
+    (["env.name=gridworld"], "env.name='gridworld' is not allowed; choose the env with env=<name>"),
+    (["algo.name=nfq"], "algo.name='nfq' is not allowed; choose the algorithm with algo=<name>"),
+    (["--cfg", "job", "algo=foo"], "algo=foo is not available"),
+    (["--foo"], "unrecognized arguments: --foo (usage: python train.py [-m] [key=value ...]"),
+    (["algo=cmaes", "algo.sigma0=inf"], "algo.sigma0=inf is not allowed; a finite number"),
+    (["algo=actor_critic", "algo.actor_learning_rate=inf"], "algo.actor_learning_rate=inf is not allowed"),
+    (["algo=qlearning", "env=gridworld", "algo.initial_q=nan"], "algo.initial_q=nan is not allowed"),
+    (["algo=actor_critic", "algo.low=[-inf,-1,-1,-1]"], "algo.low=[-inf, -1.0, -1.0, -1.0] is not allowed"),
+    (["algo=lspi", "env.actions=discrete", "algo.widths=[inf,inf,inf,inf]"], "algo.widths=[inf, inf, inf, inf]"),
+    (["algo=nfq", "env=gridworld"], "algo=nfq needs continuous observations; rlcore/GridWorld-v0 has discrete"),
+    (["algo=lspi", "env=gridworld"], "algo=lspi needs continuous observations"),
     (["hparams_search=cmaes_optuna", "hydra/launcher=basic"], "Key 'n_jobs' not in 'BasicLauncherConf'"),
     (["algo=cmaes", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
     (["algo=cmaes", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),
@@ -239,7 +263,27 @@ def test_good_input_passes_preflight(capsys, tmp_path):
     preflight(["-m", "experiment=bocsi_csato"])
     preflight(["-m", "hparams_search=nfqca_optuna", "hydra.sweep.dir=" + str(tmp_path / "sweep")])
     assert (tmp_path / "sweep").is_dir()  # the Optuna study's SQLite file needs its folder
+    preflight(["seed=4294967295"])  # numpy's largest seed
+    preflight(normalise_command_line(["hydra/launcher=joblib", "-m", "seed=0,1"]))  # -m after an override
     assert capsys.readouterr().err == ""
+
+
+def test_the_command_line_hydra_would_refuse_is_normalised():
+    assert normalise_command_line(["a=1", "-m", "b=1,2"]) == ["-m", "a=1", "b=1,2"]
+    assert normalise_command_line(["--multirun", "a=1"]) == ["--multirun", "a=1"]
+    assert normalise_command_line(["a=1", "hydra.run.dir=runs/ünï"]) == ["a=1", "hydra.run.dir='runs/ünï'"]
+    assert normalise_command_line(["hydra.run.dir=runs/d'ünï"]) == ["hydra.run.dir='runs/d\\'ünï'"]
+    assert normalise_command_line(["hydra.run.dir='runs/ünï'"]) == ["hydra.run.dir='runs/ünï'"]
+
+
+def test_a_run_dir_with_non_ascii_characters_is_valid(tmp_path):
+    run_dir = tmp_path / "ünï"
+    command = [sys.executable, "train.py", f"hydra.run.dir={run_dir}", "algo=cmaes", "trainer.max_episodes=2"]
+    result = subprocess.run(
+        [*command, "trainer.progress=false", "trainer.rollout_workers=1"], cwd=ROOT, capture_output=True
+    )
+    assert result.returncode == 0, result.stderr
+    assert (run_dir / "summary.json").exists()
 
 
 def test_bad_input_exits_2_with_no_traceback_and_no_run_dir(tmp_path):
