@@ -17,6 +17,7 @@ import re
 import shutil
 import signal
 import sys
+import tempfile
 from pathlib import Path
 
 import hydra
@@ -208,6 +209,51 @@ def make_storage_dir(hydra_cfg: DictConfig) -> None:
         Path(storage.removeprefix("sqlite:///")).parent.mkdir(parents=True, exist_ok=True)
 
 
+MAX_NAME_BYTES = 255  # the longest file name Linux file systems take
+
+
+def check_output_dir(cfg: DictConfig, multirun: bool) -> None:
+    """The run dir (or a sweep's dir) resolves and can be created: no component is a file or too
+    long a name, and its first existing folder takes a new folder (tried with a temporary one,
+    removed at once)."""
+    key = "hydra.sweep.dir" if multirun else "hydra.run.dir"
+    HydraConfig.instance().set_config(cfg)
+    try:
+        text = str(OmegaConf.select(cfg, key, throw_on_resolution_failure=True))
+    except OmegaConfBaseException as error:
+        raise BadInput(f"{key} cannot be resolved: {str(error).splitlines()[0]}") from None
+    path = Path(text).absolute()
+    too_long = [part for part in path.parts if len(part.encode()) > MAX_NAME_BYTES]
+    if too_long:
+        raise BadInput(f"{key}={text} is not allowed; a name in it is longer than {MAX_NAME_BYTES} bytes")
+    existing = path
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        raise BadInput(f"{key}={text} is not allowed; {existing} is a file, not a folder")
+    if existing == path:
+        return
+    try:
+        tempfile.TemporaryDirectory(dir=existing).cleanup()
+    except OSError as error:
+        raise BadInput(f"{key}={text} is not allowed; no folder can be made in {existing} ({error.strerror})") from None
+
+
+def check_optuna_settings(cfg: DictConfig) -> None:
+    """The Optuna sweeper's own settings, which it would only check once the sweep has started."""
+    sweeper = cfg.hydra.sweeper
+    if "optuna" not in str(sweeper.get("_target_", "")):
+        return
+    for key in ("n_trials", "n_jobs"):
+        value = sweeper.get(key)
+        if value is not None and (not isinstance(value, int) or value < 1):
+            raise BadInput(f"hydra.sweeper.{key}={value!r} is not allowed; {key} >= 1")
+    directions = sweeper.direction if OmegaConf.is_list(sweeper.direction) else [sweeper.direction]
+    for direction in directions:
+        if str(direction).lower() not in ("minimize", "maximize"):
+            raise BadInput(f"hydra.sweeper.direction={direction!r} is not allowed; minimize or maximize")
+
+
 def check(overrides: list[str], multirun: bool) -> DictConfig:
     """The composed config (with its ``hydra`` node) of the overrides' first combination, after
     every combination has been composed, validated and built; raises :class:`BadInput`.
@@ -238,6 +284,10 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
                     f"this config declares a sweep (hydra.sweeper.params: {', '.join(declared)}); "
                     f"run it with -m: python train.py -m {' '.join(overrides)}"
                 )
+            validate(cfg)  # the settings first: a run dir is named after some of them
+            check_output_dir(cfg, multirun)
+            if multirun:
+                check_optuna_settings(cfg)
             combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
         except ConfigError:
             raise

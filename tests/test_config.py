@@ -159,6 +159,17 @@ BAD_INPUT = [
     (["algo=lspi", "env.actions=discrete", "algo.widths=[inf,inf,inf,inf]"], "algo.widths=[inf, inf, inf, inf]"),
     (["algo=nfq", "env=gridworld"], "algo=nfq needs continuous observations; rlcore/GridWorld-v0 has discrete"),
     (["algo=lspi", "env=gridworld"], "algo=lspi needs continuous observations"),
+    # run and sweep dirs that cannot be made, checked before anything is written; Optuna's settings
+    (["hydra.run.dir=${oops}"], "hydra.run.dir cannot be resolved: Interpolation key 'oops' not found"),
+    (
+        ["hydra.run.dir=/proc/rlcore/run"],
+        "hydra.run.dir=/proc/rlcore/run is not allowed; no folder can be made in /proc",
+    ),
+    (["-m", "seed=0,1", "hydra.sweep.dir=/proc/rlcore"], "hydra.sweep.dir=/proc/rlcore is not allowed; no folder"),
+    (["hydra.run.dir=pyproject.toml/run"], "pyproject.toml is a file, not a folder"),
+    (["hydra.run.dir=runs/" + "a" * 300], "a name in it is longer than 255 bytes"),
+    (["-m", "hparams_search=nfqca_optuna", "hydra.sweeper.n_trials=-1"], "hydra.sweeper.n_trials=-1 is not allowed"),
+    (["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.direction=sideways"], "minimize or maximize"),
     (["hparams_search=cmaes_optuna", "hydra/launcher=basic"], "Key 'n_jobs' not in 'BasicLauncherConf'"),
     (["algo=cmaes", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
     (["algo=cmaes", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),
