@@ -21,11 +21,11 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-import torch
 import yaml
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from omegaconf import DictConfig, OmegaConf, open_dict
+from omegaconf.errors import OmegaConfBaseException
 
 from rlcore.algos import ALGORITHMS
 from rlcore.algos.base import GreedyPolicy, Learner
@@ -33,7 +33,7 @@ from rlcore.cli import check, removed_on_bad_input
 from rlcore.config import ENVIRONMENTS, Experiment, TrainConfig, TrainerConfig, validate
 from rlcore.errors import BadInput
 from rlcore.run import SUMMARY_FILE, build, run_seeds
-from rlcore.trainer import CHECKPOINT_FILE
+from rlcore.trainer import CHECKPOINT_FILE, read_checkpoint
 
 LOG_FILE = "train.log"
 LOG_FORMAT = "[%(asctime)s][%(name)s][%(levelname)s] - %(message)s"
@@ -95,11 +95,14 @@ def load_run(run_dir: Path) -> tuple[Experiment, Learner]:
     for needed in (".hydra/config.yaml", CHECKPOINT_FILE):
         if not (run_dir / needed).exists():
             raise BadInput(f"run_dir={run_dir} is not allowed; it has no {needed}")
-    experiment = load_experiment(run_dir)
+    try:
+        experiment = load_experiment(run_dir)
+    except (OmegaConfBaseException, yaml.YAMLError, KeyError, AttributeError) as error:
+        raise BadInput(f"{run_dir / '.hydra' / 'config.yaml'} cannot be read ({type(error).__name__})") from None
     env, eval_env, learner = build(experiment)
     env.close()
     eval_env.close()
-    learner.load_state_dict(torch.load(run_dir / CHECKPOINT_FILE, weights_only=False)["algo"])
+    learner.load_state_dict(read_checkpoint(run_dir / CHECKPOINT_FILE, set_aside=False)["algo"])
     return experiment, learner
 
 

@@ -40,6 +40,7 @@ from rlcore.run import build, run_seeds
 CONFIG_DIR = Path(rlcore.configs.__file__).resolve().parent
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
+EXIT_FAILED = 1
 EXIT_INTERRUPTED = 130
 MAX_PREFLIGHT_COMBINATIONS = 64
 SWEEPER_PARAMS = "hydra.sweeper.params."
@@ -376,8 +377,11 @@ def run_job(run, cfg, run_dir: Path, multirun: bool = False) -> float:
     try:
         with removed_on_bad_input(run_dir):
             return run(cfg, run_dir)
-    except ConfigError as error:
+    except BadInput as error:  # a bad value (its fresh run dir removed), a busy run dir, an unreadable checkpoint
         message, status = str(error), EXIT_BAD_INPUT
+    except OSError as error:  # e.g. a full disk while checkpointing: the previous checkpoint is intact
+        message = f"{error.strerror or error} ({error.filename or run_dir}); the last checkpoint in {run_dir} is kept"
+        status = EXIT_FAILED
     except TrainingDiverged as error:
         checkpoint = run_dir / "checkpoint.pt"
         kept = "the last good checkpoint is kept" if checkpoint.exists() else "no checkpoint was written"

@@ -3,7 +3,8 @@
 Tags follow Stable-Baselines3: ``rollout/ep_rew_mean``, ``eval/mean_reward``, ``train/<loss>``,
 ``time/fps``. The step is the number of environment steps. On resume, the writer is opened with
 ``purge_step`` one past the checkpoint's step, so TensorBoard drops whatever the interrupted run
-logged after its last checkpoint, and ``metrics.csv`` is cut back to the same step.
+logged after its last checkpoint, and ``metrics.csv`` is cut back to the same step (rows that are
+not rows -- garbage, a line cut off by a kill -- are dropped then).
 """
 
 from __future__ import annotations
@@ -19,6 +20,15 @@ METRICS_FILE = "metrics.csv"
 CSV_COLUMNS = ("step", "episodes", "tag", "value")
 
 
+def _step(row: dict) -> int | None:
+    """The step of a ``metrics.csv`` row, or None for a row that is not one (garbage, cut off)."""
+    try:
+        float(row["value"])
+        return int(row["step"])
+    except (TypeError, ValueError, KeyError):
+        return None
+
+
 class RunLogger:
     def __init__(self, run_dir: Path, resume_step: int | None):
         self.run_dir = Path(run_dir)
@@ -28,8 +38,8 @@ class RunLogger:
         if resume_step is None or not self.csv_path.exists():
             rows = []
         else:
-            with open(self.csv_path, newline="") as f:
-                rows = [row for row in csv.DictReader(f) if int(row["step"]) <= resume_step]
+            with open(self.csv_path, newline="", errors="replace") as f:
+                rows = [row for row in csv.DictReader(f) if (step := _step(row)) is not None and step <= resume_step]
         tmp = self.csv_path.with_suffix(".csv.tmp")
         with open(tmp, "w", newline="") as f:
             writer = csv.DictWriter(f, CSV_COLUMNS)

@@ -44,9 +44,13 @@ def _overrides(run_dir: Path) -> dict[str, str]:
 
 def _curves(path: Path) -> dict[str, list[tuple[int, int, float]]]:
     curves: dict[str, list[tuple[int, int, float]]] = defaultdict(list)
-    with path.open() as rows:
+    with path.open(errors="replace") as rows:
         for row in csv.DictReader(rows):
-            curves[row["tag"]].append((int(row["step"]), int(row["episodes"]), float(row["value"])))
+            try:
+                point = (int(row["step"]), int(row["episodes"]), float(row["value"]))
+            except (TypeError, ValueError, KeyError):  # a garbage or cut-off row
+                continue
+            curves[row["tag"]].append(point)
     return dict(curves)
 
 

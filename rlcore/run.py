@@ -8,6 +8,7 @@
 from __future__ import annotations
 
 import contextlib
+import fcntl
 import json
 import logging
 import os
@@ -24,13 +25,14 @@ import rlcore.envs  # noqa: F401  (registers the rlcore/* environments)
 from rlcore.algos import ALGORITHMS
 from rlcore.algos.base import Learner, check_learner_fits_env
 from rlcore.config import Experiment, validate
-from rlcore.errors import ConfigError
+from rlcore.errors import BadInput, ConfigError
 from rlcore.logger import RunLogger
 from rlcore.provenance import git_commit
 from rlcore.rollout import Rollouts
 from rlcore.trainer import CHECKPOINT_FILE, Trainer, checkpoint_identity
 
 SUMMARY_FILE = "summary.json"
+LOCK_FILE = ".lock"
 HPARAM_METRICS = ["eval/mean_reward", "eval/success_rate", "rollout/ep_rew_mean"]
 log = logging.getLogger(__name__)
 
@@ -130,12 +132,54 @@ def run_seeds(cfg: DictConfig, run_dir: Path) -> float:
     return mean
 
 
+@contextlib.contextmanager
+def run_dir_lock(run_dir: Path):
+    """One process at a time trains in a run dir; a second one is refused. The lock (``fcntl``)
+    goes with the process that holds it, however it ends."""
+    run_dir.mkdir(parents=True, exist_ok=True)
+    with open(run_dir / LOCK_FILE, "a+") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            lock.seek(0)
+            holder = lock.read().strip() or "?"
+            raise BadInput(
+                f"another process (pid {holder}) is training in {run_dir}; wait for it or choose another hydra.run.dir"
+            ) from None
+        lock.seek(0)
+        lock.truncate()
+        lock.write(f"{os.getpid()}\n")
+        lock.flush()
+        yield
+
+
+def read_summary(summary_path: Path) -> dict | None:
+    """A finished run's summary; one that cannot be read is moved aside (``summary.json.unreadable``)
+    and the run goes on from its checkpoint, which writes it again."""
+    try:
+        summary = json.loads(summary_path.read_text())
+        if isinstance(summary, dict) and {"episodes_to_solve", "final_eval_return"} <= summary.keys():
+            return summary
+    except (ValueError, UnicodeDecodeError):
+        pass
+    aside = summary_path.with_name(summary_path.name + ".unreadable")
+    os.replace(summary_path, aside)
+    log.warning(f"{summary_path} cannot be read; it is kept as {aside.name}, and the run goes on from its checkpoint")
+    return None
+
+
 def run(cfg: DictConfig, run_dir: Path) -> float:
     experiment = validate(cfg)
     run_dir = Path(run_dir)
+    with run_dir_lock(run_dir):
+        return train_in(cfg, experiment, run_dir)
+
+
+def train_in(cfg: DictConfig, experiment: Experiment, run_dir: Path) -> float:
+    """The run in ``run_dir``: nothing if it has finished, a resume if it has a checkpoint."""
     summary_path = run_dir / SUMMARY_FILE
-    if summary_path.exists():
-        summary = json.loads(summary_path.read_text())
+    summary = read_summary(summary_path) if summary_path.exists() else None
+    if summary is not None:
         log.info(f"{run_dir} has finished already (summary.json); nothing to do")
         return objective(summary, experiment)
 

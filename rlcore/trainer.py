@@ -28,7 +28,7 @@ from tqdm import tqdm
 from rlcore.algos.base import Learner, check_finite_losses
 from rlcore.config import TrainerConfig
 from rlcore.episode import run_episode
-from rlcore.errors import TrainingDiverged
+from rlcore.errors import BadInput, TrainingDiverged
 from rlcore.logger import RunLogger
 from rlcore.rollout import Rollouts, RolloutTask
 
@@ -208,14 +208,18 @@ class Trainer:
             },
         }
         tmp = self.checkpoint_path.with_suffix(".pt.tmp")
-        with open(tmp, "wb") as f:
-            torch.save(state, f)
-            f.flush()
-            os.fsync(f.fileno())
+        try:
+            with open(tmp, "wb") as f:
+                torch.save(state, f)
+                f.flush()
+                os.fsync(f.fileno())
+        except BaseException:  # a full disk, a signal: the previous checkpoint stays as it was
+            tmp.unlink(missing_ok=True)
+            raise
         os.replace(tmp, self.checkpoint_path)
 
     def load_checkpoint(self) -> None:
-        state = torch.load(self.checkpoint_path, weights_only=False)
+        state = read_checkpoint(self.checkpoint_path)
         self.algo.load_state_dict(state["algo"])
         self.progress = Progress(**state["progress"])
         self.recent_returns.extend(state["recent_returns"])
@@ -229,6 +233,24 @@ class Trainer:
         self.episode_seeds.bit_generator.state = rng["episode_seeds"]
 
 
+def read_checkpoint(path: Path, set_aside: bool = True) -> dict:
+    """A checkpoint's state; one that cannot be read (truncated, garbage) raises :class:`BadInput`,
+    moved aside to ``checkpoint.pt.unreadable`` first (with ``set_aside``), so that a new start
+    begins afresh and the bad file is kept to look at."""
+    try:
+        state = torch.load(path, weights_only=False)
+        if not isinstance(state, dict) or not {"identity", "algo", "progress", "rng"} <= state.keys():
+            raise ValueError("not a checkpoint of rlcore")
+        return state
+    except Exception as error:  # torch.load raises whatever its unpickler meets in a corrupted file
+        reason = f"{path} cannot be read ({type(error).__name__})"
+        if not set_aside:
+            raise BadInput(reason) from None
+        aside = path.with_name(path.name + ".unreadable")
+        os.replace(path, aside)
+        raise BadInput(f"{reason}; it is kept as {aside.name}; run again to start afresh") from None
+
+
 def checkpoint_identity(path: Path) -> dict:
     """The identity stored in a checkpoint: the settings of the run that wrote it."""
-    return torch.load(path, weights_only=False)["identity"]
+    return read_checkpoint(path)["identity"]
