@@ -205,4 +205,57 @@ def test_killed_hierarchical_run_resumes_with_the_same_results(tmp_path):
     train(run_dir, *overrides)
     expected, got = read_summary(uninterrupted), read_summary(run_dir)
     assert {k: got[k] for k in RESULT_KEYS} == {k: expected[k] for k in RESULT_KEYS}
-    assert scalars(run_dir)["eval/mean_reward"] == scalars(uninterrupted)["eval/mean_reward"]
+    assert learning_scalars(run_dir) == learning_scalars(uninterrupted)  # train/q_loss included
+
+
+def learning_scalars(run_dir: Path) -> dict[str, list[tuple[int, float]]]:
+    """Every TensorBoard scalar but the wall-clock ones (time/fps)."""
+    return {tag: values for tag, values in scalars(run_dir).items() if tag != "time/fps"}
+
+
+RESUME_SETTINGS = {
+    "nfq": ["experiment=nfq_cartpole"],
+    "nfqca": ["algo=nfqca"],
+    "value_iteration": ["algo=value_iteration", "env=gridworld"],
+    "policy_iteration": ["algo=policy_iteration", "env=gridworld"],
+    "mc": ["algo=mc", "env=gridworld"],
+    "sarsa": ["algo=sarsa", "env=gridworld"],
+    "qlearning": ["algo=qlearning", "env=gridworld"],
+    "lspi": ["experiment=lspi_cartpole"],
+    "actor_critic": ["experiment=actor_critic_cartpole"],
+    "hierarchical": ["experiment=hierarchical_standup"],
+    "power": ["experiment=power_ball_in_cup"],
+    **{name: [f"algo={name}"] for name in ("fd", "pgpe", "cmaes", "reinforce", "enac", "npg")},
+}
+
+
+def test_every_learner_is_covered_by_the_resume_test():
+    from rlcore.algos import ALGORITHMS
+
+    assert set(RESUME_SETTINGS) == set(ALGORITHMS)
+
+
+@pytest.mark.parametrize("name", sorted(RESUME_SETTINGS))
+def test_every_learner_resumes_exactly_from_its_checkpoint(name, tmp_path):
+    """Half the budget, then the rest from the checkpoint, logs every metric as one whole run does
+    (the checkpoint is the one a kill -9 leaves; the process-level kills are tested above)."""
+    from hydra import compose, initialize_config_dir
+
+    from rlcore.cli import CONFIG_DIR
+    from rlcore.config import register_schemas
+    from rlcore.run import run
+
+    def config(episodes: int):
+        settings = [*RESUME_SETTINGS[name], f"trainer.max_episodes={episodes}", "trainer.eval_every=1"]
+        settings += ["trainer.stop_when_solved=false", "trainer.progress=false", "trainer.rollout_workers=1", "seed=5"]
+        with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+            return compose("train", overrides=settings)
+
+    register_schemas()
+    whole, halves = tmp_path / "whole", tmp_path / "halves"
+    run(config(20), whole)
+    run(config(10), halves)
+    (halves / "summary.json").unlink()  # the run goes on from its checkpoint with the larger budget
+    run(config(20), halves)
+    assert learning_scalars(halves) == learning_scalars(whole)
+    assert {k: read_summary(halves)[k] for k in RESULT_KEYS} == {k: read_summary(whole)[k] for k in RESULT_KEYS}

@@ -347,6 +347,7 @@ class Hierarchical(StepLearner):
             "rng": self.rng.bit_generator.state,
             "transitions": list(self.transitions),
             "demonstrated_trials": self.demonstrated_trials,
+            "statistics": dict(self._statistics),  # the replays at evaluation episodes add to them
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -356,3 +357,4 @@ class Hierarchical(StepLearner):
         self.rng.bit_generator.state = state["rng"]
         self.transitions = list(state["transitions"])
         self.demonstrated_trials = state.get("demonstrated_trials", 0)  # absent: written before demonstrations
+        self._statistics = dict(state.get("statistics", self._statistics))
