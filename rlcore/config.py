@@ -18,6 +18,7 @@ from rlcore.algos import ALGORITHMS
 from rlcore.envs import ball_in_cup, gridworld
 from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
+from rlcore.sizes import FLOAT64, check_memory
 
 OPTIMIZED_METRICS = ("episodes_to_solve", "final_eval_return")
 MAX_SEED = 2**32 - 1  # numpy's legacy seed range (np.random.seed), which every seed of a job must fit
@@ -111,6 +112,8 @@ class GridWorldConfig:
         require(self.task in gridworld.TASKS, "task", self.task, f"one of {list(gridworld.TASKS)}")
         require(self.actions == "discrete", "actions", self.actions, "the gridworld has discrete actions only")
         require(self.size >= 3, "size", self.size, "size >= 3")
+        states = self.size**2
+        check_memory({"size": states * len(gridworld.MOVES) * states * FLOAT64}, self)  # its model P[s, a, s']
         require(0 <= self.slip <= 1, "slip", self.slip, "0 <= slip <= 1")
         require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
 

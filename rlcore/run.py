@@ -29,6 +29,7 @@ from rlcore.errors import BadInput, ConfigError
 from rlcore.logger import RunLogger
 from rlcore.provenance import git_commit
 from rlcore.rollout import Rollouts
+from rlcore.sizes import check_memory
 from rlcore.trainer import CHECKPOINT_FILE, Trainer, checkpoint_identity
 
 SUMMARY_FILE = "summary.json"
@@ -52,6 +53,8 @@ def build(experiment: Experiment) -> tuple[gym.Env, gym.Env, Learner]:
     algo_class, _ = ALGORITHMS[experiment.algo.name]
     try:
         check_learner_fits_env(algo_class, experiment.algo.name, env)
+        use = algo_class.memory_use(experiment.algo, env.observation_space, env.action_space)
+        check_memory(use, experiment.algo, prefix="algo.")
         env_model = {} if algo_class.env_model == "none" else {"env_model": env.unwrapped}
         algo = algo_class(experiment.algo, env.observation_space, env.action_space, experiment.seed, **env_model)
     except ConfigError:

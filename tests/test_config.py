@@ -170,6 +170,13 @@ BAD_INPUT = [
     (["hydra.run.dir=runs/" + "a" * 300], "a name in it is longer than 255 bytes"),
     (["-m", "hparams_search=nfqca_optuna", "hydra.sweeper.n_trials=-1"], "hydra.sweeper.n_trials=-1 is not allowed"),
     (["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.direction=sideways"], "minimize or maximize"),
+    # sizes the machine cannot hold, estimated before anything is allocated
+    (["algo=nfqca", "algo.critic_hidden=[100000,100000]"], "algo.critic_hidden=[100000, 100000] is not allowed; with"),
+    (["experiment=qlearning_cartpole", "algo.bins=[100000,100000,100000,100000]"], "algo.bins=[100000, 100000,"),
+    (["algo=lspi", "env.actions=discrete", "algo.centres=[1000,1000,1000,1000]"], "algo.centres=[1000, 1000,"),
+    (["algo=value_iteration", "env=gridworld", "env.size=100000"], "env.size=100000 is not allowed; with the other"),
+    (["algo=cmaes", "algo.population=1000000000000"], "algo.population=1000000000000 is not allowed; with"),
+    (["algo=cmaes", "algo.policy=mlp", "algo.hidden=[100000,100000]"], "algo.hidden=[100000, 100000] is not allowed"),
     (["hparams_search=cmaes_optuna", "hydra/launcher=basic"], "Key 'n_jobs' not in 'BasicLauncherConf'"),
     (["algo=cmaes", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),
     (["algo=cmaes", "algo.sigma0=0"], "algo.sigma0=0.0 is not allowed; sigma0 > 0"),

@@ -29,6 +29,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner
 from rlcore.errors import check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
@@ -58,6 +59,12 @@ class ActorCriticConfig(RBFConfig):
 
 class ActorCritic(StepLearner):
     actions = "continuous"
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        """Critic and actor weights with their eligibility traces."""
+        features = sizes.grid_points(config.centres) + 1
+        return {"centres": 2 * features * (1 + action_space.shape[0]) * sizes.FLOAT64}
 
     def __init__(self, config: ActorCriticConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config

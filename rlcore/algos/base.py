@@ -37,6 +37,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 
+from rlcore import sizes
 from rlcore.errors import ConfigError, TrainingDiverged
 from rlcore.mdp import model_of
 
@@ -53,6 +54,12 @@ class Learner(ABC):
     actions: ClassVar[str]
     observations: ClassVar[str] = "continuous"
     env_model: ClassVar[str] = "none"
+
+    @classmethod
+    def memory_use(cls, config, observation_space: gym.Space, action_space: gym.Space) -> dict[str, int]:
+        """Bytes its tables, networks or population would take, per setting that sizes them
+        (rlcore/sizes.py); checked before the learner is built. Small learners declare none."""
+        return {}
 
     @abstractmethod
     def state_dict(self) -> dict[str, Any]: ...
@@ -86,6 +93,19 @@ class EpisodicLearner(Learner):
     kind = "episodic"
     actions = "continuous"
     layout: PolicyLayout | DMPLayout
+    square_matrix: ClassVar[bool] = False  # keeps a d x d matrix of the d policy parameters (CMA-ES, NPG, eNAC)
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        """The population of parameter vectors, the vectors kept per step, and a d x d matrix."""
+        if config.policy == "dmp":
+            return {}  # one DMP per joint: its size is the demonstration's
+        from rlcore.rollout import PolicyLayout
+
+        hidden = tuple(config.hidden) if config.policy == "mlp" else ()
+        d = PolicyLayout(observation_space.shape[0], action_space.shape[0], hidden).size
+        policy = d * d if cls.square_matrix else 8 * d
+        return {"population": config.population * d * sizes.FLOAT64, "hidden": policy * sizes.FLOAT64}
 
     @abstractmethod
     def ask(self) -> list[RolloutTask]: ...

@@ -41,6 +41,8 @@ class CMAESConfig(PolicySearchConfig):
 
 
 class CMAES(EpisodicLearner):
+    square_matrix = True  # its covariance C
+
     def __init__(self, config: CMAESConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.layout = policy_layout(config, observation_space, action_space)

@@ -40,5 +40,7 @@ class ENACConfig(NaturalGradientConfig):
 
 
 class ENAC(LikelihoodRatioMethod):
+    square_matrix = True  # the Fisher matrix
+
     def gradient(self, psi: np.ndarray, returns: np.ndarray) -> np.ndarray:
         return enac_gradient(psi, returns)

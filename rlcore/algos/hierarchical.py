@@ -61,6 +61,7 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner
 from rlcore.discretizer import StateDiscretizer, check_boxes
 from rlcore.errors import check_discount, require
@@ -173,6 +174,15 @@ class Hierarchical(StepLearner):
     """Upper-level Q-learning over sub-goals, lower-level RBF actor-critics reaching them."""
 
     actions = "continuous"
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        """The upper Q table over boxes x sub-goals, one RBF critic and actor per sub-goal."""
+        subgoals = sizes.grid_points(len(angles) for angles in config.subgoal_grid)
+        return {
+            "bins": sizes.grid_points(config.bins) * subgoals * sizes.FLOAT64,
+            "centres": sizes.grid_points(config.centres) * subgoals * (1 + action_space.shape[0]) * sizes.FLOAT64,
+        }
 
     def __init__(self, config: HierarchicalConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         obs_dim = observation_space.shape[0]

@@ -25,6 +25,7 @@ from dataclasses import dataclass
 import gymnasium as gym
 import numpy as np
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner
 from rlcore.errors import check_discount, require
 from rlcore.features import RBFConfig, RBFFeatures
@@ -56,6 +57,12 @@ def lstdq(features: np.ndarray, rewards: np.ndarray, next_features: np.ndarray, 
 
 class LSPI(StepLearner):
     actions = "discrete"
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        """LSTD-Q's k x k matrix, k = features per action x actions."""
+        k = (sizes.grid_points(config.centres) + 1) * int(action_space.n)
+        return {"centres": k * k * sizes.FLOAT64}
 
     def __init__(self, config: LSPIConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config

@@ -23,6 +23,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
@@ -61,6 +62,10 @@ class NFQ(StepLearner):
     """NFQ with an epsilon-greedy behaviour policy."""
 
     actions = "discrete"
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        return {"hidden": sizes.mlp_bytes(observation_space.shape[0], config.hidden, int(action_space.n))}
 
     def __init__(self, config: NFQConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config

@@ -25,6 +25,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
@@ -100,6 +101,14 @@ class NFQCA(StepLearner):
     """NFQCA with Gaussian exploration noise on the actor's action."""
 
     actions = "continuous"
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        obs_dim, action_dim = observation_space.shape[0], action_space.shape[0]
+        return {
+            "critic_hidden": sizes.mlp_bytes(obs_dim + action_dim, config.critic_hidden, 1),
+            "actor_hidden": sizes.mlp_bytes(obs_dim, config.actor_hidden, action_dim),
+        }
 
     def __init__(self, config: NFQCAConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config

@@ -33,5 +33,7 @@ class NPGConfig(NaturalGradientConfig):
 
 
 class NPG(LikelihoodRatioMethod):
+    square_matrix = True  # the Fisher matrix
+
     def gradient(self, psi: np.ndarray, returns: np.ndarray) -> np.ndarray:
         return fisher_natural_gradient(psi, returns)

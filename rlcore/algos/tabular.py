@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 import gymnasium as gym
 import numpy as np
 
+from rlcore import sizes
 from rlcore.algos.base import StepLearner
 from rlcore.discretizer import StateDiscretizer, check_boxes
 from rlcore.errors import check_discount, require
@@ -50,6 +51,11 @@ class TabularLearner(StepLearner):
     actions = "discrete"
     observations = "any"
     env_model = "optional"  # only to report the value error against V*, where the env has a model
+
+    @classmethod
+    def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
+        """The Q table (and, where the env has a model, V*: smaller)."""
+        return {"bins": sizes.grid_points(config.bins) * int(action_space.n) * sizes.FLOAT64}
 
     def __init__(
         self, config: TabularConfig, observation_space: gym.Space, action_space: gym.Space, seed: int, env_model=None
