@@ -174,13 +174,20 @@ def _into_a_list(overrides: list[str]) -> str | None:
 
 
 def sweep_combinations(swept: dict[str, str], fixed: list[str]) -> list[list[str]]:
-    """Combinations of the swept values to check: all of them up to 64, else a set with every value once."""
+    """Combinations of the swept values to check: all of them up to 64; beyond, every value once
+    and every pair of options of two swept config groups (``algo`` x ``env``: the pairs that can
+    be incompatible), the other keys at their first value."""
     choices = [sweep_choices(key, value) for key, value in swept.items()]
-    total = math.prod(len(c) for c in choices)
-    if total <= MAX_PREFLIGHT_COMBINATIONS:
+    if math.prod(len(c) for c in choices) <= MAX_PREFLIGHT_COMBINATIONS:
         return [fixed + list(c) for c in itertools.product(*choices)]
-    longest = max(len(c) for c in choices)
-    return [fixed + [c[i % len(c)] for c in choices] for i in range(longest)]
+    rows = [[c[i % len(c)] for c in choices] for i in range(max(len(c) for c in choices))]
+    groups = [i for i, key in enumerate(swept) if key.lstrip("+~") in config_groups() or key.startswith("hydra/")]
+    for i, j in itertools.combinations(groups, 2):
+        for a, b in itertools.product(choices[i], choices[j]):
+            row = [c[0] for c in choices]
+            row[i], row[j] = a, b
+            rows.append(row)
+    return [fixed + row for row in dict.fromkeys(tuple(row) for row in rows)]
 
 
 def split_overrides(overrides: list[str]) -> tuple[dict[str, str], list[str]]:

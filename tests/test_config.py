@@ -170,6 +170,11 @@ BAD_INPUT = [
     (["hydra.run.dir=runs/" + "a" * 300], "a name in it is longer than 255 bytes"),
     (["-m", "hparams_search=nfqca_optuna", "hydra.sweeper.n_trials=-1"], "hydra.sweeper.n_trials=-1 is not allowed"),
     (["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.direction=sideways"], "minimize or maximize"),
+    # beyond 64 combinations every pair of two swept groups' options is still checked
+    (
+        ["-m", "seed=range(17)", "env=gridworld,cartpole", "algo=value_iteration,nfqca"],
+        "algo=nfqca needs continuous actions",
+    ),
     # sizes the machine cannot hold, estimated before anything is allocated
     (["algo=nfqca", "algo.critic_hidden=[100000,100000]"], "algo.critic_hidden=[100000, 100000] is not allowed; with"),
     (["experiment=qlearning_cartpole", "algo.bins=[100000,100000,100000,100000]"], "algo.bins=[100000, 100000,"),
