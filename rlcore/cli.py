@@ -121,7 +121,7 @@ def _keys(group: str, overrides: list[str]) -> str:
     keep = [o for o in overrides if o.split("=")[0] in config_groups()]
     cfg = compose("train", overrides=keep)
     node = cfg[group] if group else cfg
-    return ", ".join(key for key in node if key != "name")
+    return ", ".join(key for key in node if key not in ("name", "id"))
 
 
 def sweep_choices(key: str, value: str) -> list[str]:

@@ -269,4 +269,4 @@ def _reject_unknown_keys(prefix: str, node: DictConfig, schema: type, ignore: fr
     allowed = [f.name for f in fields(schema)]
     for key in node:
         if key not in allowed and key not in ignore:
-            raise UnknownKeyError(f"{prefix}{key}", node[key], ", ".join(a for a in allowed if a != "name"))
+            raise UnknownKeyError(f"{prefix}{key}", node[key], ", ".join(a for a in allowed if a not in ("name", "id")))
