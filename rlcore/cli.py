@@ -332,7 +332,9 @@ def parse_command_line(argv: list[str]):
 def normalise_command_line(argv: list[str]) -> list[str]:
     """What Hydra's parser would refuse although it is valid: ``-m`` / ``--multirun`` after an
     override goes first; a value with non-ASCII characters (``hydra.run.dir=runs/ünï``), which
-    Hydra's override grammar takes only quoted, is quoted."""
+    Hydra's override grammar takes only quoted, is quoted; ``--hydra-help`` drops the overrides."""
+    if "--hydra-help" in argv:  # Hydra's own help: the app's overrides have no place in it
+        return ["--hydra-help"]
     flags = [arg for arg in argv if arg in ("-m", "--multirun")]
     rest = []
     for arg in argv:

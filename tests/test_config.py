@@ -297,6 +297,7 @@ def test_the_command_line_hydra_would_refuse_is_normalised():
     assert normalise_command_line(["a=1", "hydra.run.dir=runs/ünï"]) == ["a=1", "hydra.run.dir='runs/ünï'"]
     assert normalise_command_line(["hydra.run.dir=runs/d'ünï"]) == ["hydra.run.dir='runs/d\\'ünï'"]
     assert normalise_command_line(["hydra.run.dir='runs/ünï'"]) == ["hydra.run.dir='runs/ünï'"]
+    assert normalise_command_line(["--hydra-help", "algo=cmaes"]) == ["--hydra-help"]
 
 
 def test_a_run_dir_with_non_ascii_characters_is_valid(tmp_path):
