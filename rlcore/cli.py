@@ -262,6 +262,20 @@ def check_optuna_settings(cfg: DictConfig) -> None:
             raise BadInput(f"hydra.sweeper.direction={direction!r} is not allowed; minimize or maximize")
 
 
+@contextlib.contextmanager
+def one_line_errors(overrides: list[str]):
+    """Composition and validation errors of these overrides as one :class:`BadInput` line (a
+    ``BadInput`` or ``ConfigError`` goes through as it is)."""
+    try:
+        yield
+    except BadInput:
+        raise
+    except (HydraException, OmegaConfBaseException) as error:
+        raise BadInput(describe(error, overrides)) from None
+    except ValueError as error:  # e.g. a key into a list by name
+        raise BadInput(_into_a_list(overrides) or str(error).splitlines()[0]) from None
+
+
 def check(overrides: list[str], multirun: bool) -> DictConfig:
     """The composed config (with its ``hydra`` node) of the overrides' first combination, after
     every combination has been composed, validated and built; raises :class:`BadInput`.
@@ -284,7 +298,7 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
             f"{key}={value} is a sweep: Hydra takes sweeps on the command line only with -m (python train.py -m ...)"
         )
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        try:
+        with one_line_errors(first):
             cfg = compose("train", overrides=first, return_hydra_config=True)
             declared = sweeper_params(cfg.hydra)
             if declared and not multirun:
@@ -297,24 +311,12 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
             if multirun:
                 check_optuna_settings(cfg)
             combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
-        except ConfigError:
-            raise
-        except (HydraException, OmegaConfBaseException) as error:
-            raise BadInput(describe(error, first)) from None
-        except ValueError as error:
-            raise BadInput(_into_a_list(first) or str(error).splitlines()[0]) from None
         for combination in combinations:
-            try:
+            with one_line_errors(combination):
                 combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
                 env, eval_env, _ = build(validate(combination_cfg))
                 env.close()
                 eval_env.close()
-            except ConfigError:
-                raise
-            except (HydraException, OmegaConfBaseException) as error:
-                raise BadInput(describe(error, combination)) from None
-            except ValueError as error:
-                raise BadInput(_into_a_list(combination) or str(error).splitlines()[0]) from None
     return cfg
 
 

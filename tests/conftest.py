@@ -32,6 +32,18 @@ def train(run_dir: Path, *overrides: str, check: bool = True) -> subprocess.Comp
     return result
 
 
+def compose_train(*overrides: str):
+    """The config ``train.py`` would compose for these overrides (no ``hydra`` node), in-process."""
+    from hydra import compose, initialize_config_dir
+
+    from rlcore.cli import CONFIG_DIR
+    from rlcore.config import register_schemas
+
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        return compose("train", overrides=list(overrides))
+
+
 def read_summary(run_dir: Path) -> dict:
     return json.loads((run_dir / "summary.json").read_text())
 

@@ -11,7 +11,7 @@ import time
 import pytest
 import torch
 
-from .conftest import ROOT, evaluate_script, read_summary, train, train_command
+from .conftest import ROOT, compose_train, evaluate_script, read_summary, train, train_command
 
 SHORT = ["algo=cmaes", "trainer.max_episodes=24", "trainer.rollout_workers=1"]
 
@@ -103,10 +103,7 @@ def test_evaluate_on_a_corrupted_run_is_one_line(finished_run, monkeypatch, caps
 
 
 def test_a_full_disk_while_checkpointing_keeps_the_previous_checkpoint(tmp_path, monkeypatch, capsys):
-    from hydra import compose, initialize_config_dir
-
-    from rlcore.cli import CONFIG_DIR, run_job
-    from rlcore.config import register_schemas
+    from rlcore.cli import run_job
     from rlcore.run import run
     from rlcore.trainer import read_checkpoint
 
@@ -120,9 +117,7 @@ def test_a_full_disk_while_checkpointing_keeps_the_previous_checkpoint(tmp_path,
         real_save(state, f)
 
     monkeypatch.setattr(torch, "save", save_until_the_disk_is_full)
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        cfg = compose("train", overrides=[*SHORT, "trainer.progress=false"])
+    cfg = compose_train(*SHORT, "trainer.progress=false")
     run_dir = tmp_path / "run"
     run_dir.mkdir()
     with pytest.raises(SystemExit) as exit_info:

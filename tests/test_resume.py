@@ -15,7 +15,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from rlcore.cli import run_job
 
-from .conftest import ROOT, read_summary, train, train_command
+from .conftest import ROOT, compose_train, read_summary, train, train_command
 
 # NFQ is the quickest learner; 8 updates of 5 episodes, never stopping early.
 SHORT_RUN = ["experiment=nfq_cartpole", "trainer.max_episodes=40", "trainer.stop_when_solved=false", "seed=7"]
@@ -110,11 +110,7 @@ def test_finished_run_is_not_run_again(uninterrupted):
     "diverging_update,kept", [(3, "the last good checkpoint is kept"), (1, "no checkpoint was written")]
 )
 def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkeypatch, capsys, diverging_update, kept):
-    from hydra import compose, initialize_config_dir
-
     from rlcore.algos.nfq import NFQ
-    from rlcore.cli import CONFIG_DIR
-    from rlcore.config import register_schemas
     from rlcore.run import run
 
     real_update = NFQ.update
@@ -127,9 +123,7 @@ def test_diverged_loss_stops_and_keeps_the_last_good_checkpoint(tmp_path, monkey
         return real_update(self)
 
     monkeypatch.setattr(NFQ, "update", update_that_diverges)
-    register_schemas()
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        cfg = compose("train", overrides=[*SHORT_RUN, "trainer.progress=false"])
+    cfg = compose_train(*SHORT_RUN, "trainer.progress=false")
     run_dir = tmp_path / "run"
     run_dir.mkdir()
     with pytest.raises(SystemExit) as exit_info:
@@ -239,19 +233,13 @@ def test_every_learner_is_covered_by_the_resume_test():
 def test_every_learner_resumes_exactly_from_its_checkpoint(name, tmp_path):
     """Half the budget, then the rest from the checkpoint, logs every metric as one whole run does
     (the checkpoint is the one a kill -9 leaves; the process-level kills are tested above)."""
-    from hydra import compose, initialize_config_dir
-
-    from rlcore.cli import CONFIG_DIR
-    from rlcore.config import register_schemas
     from rlcore.run import run
 
     def config(episodes: int):
         settings = [*RESUME_SETTINGS[name], f"trainer.max_episodes={episodes}", "trainer.eval_every=1"]
         settings += ["trainer.stop_when_solved=false", "trainer.progress=false", "trainer.rollout_workers=1", "seed=5"]
-        with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-            return compose("train", overrides=settings)
+        return compose_train(*settings)
 
-    register_schemas()
     whole, halves = tmp_path / "whole", tmp_path / "halves"
     run(config(20), whole)
     run(config(10), halves)
