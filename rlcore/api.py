@@ -32,7 +32,7 @@ from rlcore.algos.base import GreedyPolicy, Learner
 from rlcore.cli import check, removed_on_bad_input
 from rlcore.config import ENVIRONMENTS, Experiment, TrainConfig, TrainerConfig, validate
 from rlcore.errors import BadInput
-from rlcore.run import SUMMARY_FILE, build, run_seeds
+from rlcore.run import SUMMARY_FILE, build, run_seeds, seed_run_dirs
 from rlcore.trainer import CHECKPOINT_FILE, read_checkpoint
 
 LOG_FILE = "train.log"
@@ -75,12 +75,8 @@ def train(*overrides: str, run_dir: str | Path | None = None, **keyword_override
     _write_hydra_files(directory, task_cfg, overrides)
     with _logging_to(directory / LOG_FILE), removed_on_bad_input(directory):
         objective = run_seeds(task_cfg, directory)
-    seeds = (
-        [directory]
-        if task_cfg.seeds_per_job == 1
-        else [directory / f"seed{cfg.seed + k}" for k in range(cfg.seeds_per_job)]
-    )
-    summaries = [json.loads((path / SUMMARY_FILE).read_text()) for path in seeds]
+    seed_dirs = seed_run_dirs(task_cfg, directory).values()
+    summaries = [json.loads((path / SUMMARY_FILE).read_text()) for path in seed_dirs]
     return Result(directory, summaries, objective)
 
 

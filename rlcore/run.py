@@ -121,15 +121,23 @@ def write_json_atomically(path: Path, data: dict) -> None:
     os.replace(tmp, path)
 
 
+def seed_run_dirs(cfg: DictConfig, run_dir: Path) -> dict[int, Path]:
+    """Where a job's runs go: ``run_dir`` itself, or ``run_dir/seed<k>`` for each of ``seeds_per_job`` seeds."""
+    if cfg.seeds_per_job == 1:
+        return {int(cfg.seed): Path(run_dir)}
+    seeds = range(cfg.seed, cfg.seed + cfg.seeds_per_job)
+    return {seed: Path(run_dir) / f"seed{seed}" for seed in seeds}
+
+
 def run_seeds(cfg: DictConfig, run_dir: Path) -> float:
     """A job: one run, or ``seeds_per_job`` runs (``run_dir/seed<k>``) and the mean of their metrics."""
     if cfg.seeds_per_job == 1:
         return run(cfg, run_dir)
     metrics = []
-    for offset in range(cfg.seeds_per_job):
+    for seed, seed_dir in seed_run_dirs(cfg, run_dir).items():
         seed_cfg = cfg.copy()
-        seed_cfg.seed = cfg.seed + offset
-        metrics.append(run(seed_cfg, Path(run_dir) / f"seed{seed_cfg.seed}"))
+        seed_cfg.seed = seed
+        metrics.append(run(seed_cfg, seed_dir))
     mean = float(np.mean(metrics))
     log.info(f"mean {cfg.optimized_metric} over seeds {cfg.seed}-{cfg.seed + cfg.seeds_per_job - 1}: {mean:g}")
     return mean
