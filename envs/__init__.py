@@ -2,7 +2,9 @@
 
 ``import rlcore.envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` and
 ``gymnasium.make("rlcore/GridWorld-v0", size=..., slip=..., task=...)`` and
-``gymnasium.make("rlcore/StandUp-v0")`` and ``gymnasium.make("rlcore/BallInCup-v0")`` available.
+``gymnasium.make("rlcore/StandUp-v0")`` and ``gymnasium.make("rlcore/BallInCup-v0")`` available, and
+``gymnasium.make("rlcore/Bicycle-v0", task=...)``: Randløv & Alstrøm's bicycle, the one env that is
+not a MuJoCo model (its reproduction needs the papers' own equations of motion).
 """
 
 import os
@@ -33,6 +35,13 @@ gym.register(
     id="rlcore/BallInCup-v0",
     entry_point="rlcore.envs.ball_in_cup:BallInCupEnv",
     max_episode_steps=250,
+    disable_env_checker=True,
+    order_enforce=False,
+)
+gym.register(
+    id="rlcore/Bicycle-v0",
+    entry_point="rlcore.envs.bicycle:BicycleEnv",
+    max_episode_steps=72000,
     disable_env_checker=True,
     order_enforce=False,
 )

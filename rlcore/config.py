@@ -15,7 +15,7 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 
 from rlcore.algos import ALGORITHMS
-from rlcore.envs import ball_in_cup, gridworld
+from rlcore.envs import ball_in_cup, bicycle, gridworld
 from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
 from rlcore.sizes import FLOAT64, check_memory
@@ -165,11 +165,54 @@ class BallInCupConfig:
         return {"max_episode_steps": self.max_episode_steps}
 
 
+@dataclass
+class BicycleConfig:
+    """``rlcore/Bicycle-v0``, Randløv & Alstrøm's bicycle; 5 discrete actions only.
+
+    The training env of a step-based learner starts from ``train_start_spread`` and cuts its
+    episodes at ``train_max_episode_steps`` (Lagoudakis & Parr's short random episodes); evaluation
+    episodes start upright and last ``max_episode_steps``."""
+
+    name: str = "bicycle"
+    id: str = "rlcore/Bicycle-v0"
+    task: str = "balance"
+    actions: str = "discrete"
+    max_episode_steps: int = 72000
+    train_start_spread: list[float] = field(default_factory=list)
+    train_max_episode_steps: int = 0
+
+    def __post_init__(self):
+        require(self.task in bicycle.TASKS, "task", self.task, f"one of {list(bicycle.TASKS)}")
+        require(self.actions == "discrete", "actions", self.actions, "the bicycle has discrete actions only")
+        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+        require(
+            len(self.train_start_spread) in (0, 5) and all(h >= 0 for h in self.train_start_spread),
+            "train_start_spread",
+            list(self.train_start_spread),
+            "empty (upright, at rest) or 5 half-widths >= 0 for [omega, omega_dot, theta, theta_dot, heading]",
+        )
+        require(
+            self.train_max_episode_steps >= 0,
+            "train_max_episode_steps",
+            self.train_max_episode_steps,
+            "train_max_episode_steps >= 0 (0: max_episode_steps)",
+        )
+
+    def make_kwargs(self, training: bool = False) -> dict[str, Any]:
+        kwargs: dict[str, Any] = {"task": self.task, "max_episode_steps": self.max_episode_steps}
+        if training and self.train_start_spread:
+            kwargs["start_spread"] = tuple(self.train_start_spread)
+        if training and self.train_max_episode_steps:
+            kwargs["max_episode_steps"] = self.train_max_episode_steps
+        return kwargs
+
+
 ENVIRONMENTS = {
     "cartpole": CartPoleConfig,
     "gridworld": GridWorldConfig,
     "standup": StandUpConfig,
     "ball_in_cup": BallInCupConfig,
+    "bicycle": BicycleConfig,
 }
 
 

@@ -1,4 +1,5 @@
-"""Gaussian radial basis features on a grid of centres, shared by LSPI and the RBF actor-critic.
+"""Gaussian radial basis features on a grid of centres, shared by LSPI and the RBF actor-critic,
+and Lagoudakis & Parr's 20 polynomial features of the bicycle (:class:`BicycleFeatures`).
 
 Seed 002, "Function approximation" (p.55): V(s) = sum_j w_j phi_j(s) with user-chosen basis
 functions, e.g. RBFs. Dimension i has ``centres[i]`` centres evenly spaced from ``low[i]`` to
@@ -107,3 +108,48 @@ class RBFFeatures:
         if self.linear:
             phi = np.concatenate([phi, (states - self.middle) / self.half_range], axis=-1)
         return phi
+
+
+class BicycleFeatures:
+    """Lagoudakis & Parr's (2003, section 9.3) 20 basis functions of the bicycle's state::
+
+        1, w, w', w^2, w'^2, w w', t, t', t^2, t'^2, t t', w t, w t^2, w^2 t,
+        p, p^2, p t, q, q^2, q t
+
+    with w = omega (lean), w' = omega_dot, t = theta (handlebar), t' = theta_dot, p = psi (angle to
+    the goal) and q = sign(psi) pi - psi; omega_ddot is not used. Observations are
+    rlcore/Bicycle-v0's ``[theta, theta_dot, omega, omega_dot, omega_ddot, psi]``.
+    """
+
+    size = 20
+    obs_dim = 6
+
+    def __call__(self, states: np.ndarray) -> np.ndarray:
+        states = np.asarray(states, dtype=np.float64)
+        t, t_dot, w, w_dot, psi = (states[..., i] for i in (0, 1, 2, 3, 5))
+        q = np.sign(psi) * np.pi - psi
+        return np.stack(
+            [
+                np.ones_like(w),
+                w,
+                w_dot,
+                w**2,
+                w_dot**2,
+                w * w_dot,
+                t,
+                t_dot,
+                t**2,
+                t_dot**2,
+                t * t_dot,
+                w * t,
+                w * t**2,
+                w**2 * t,
+                psi,
+                psi**2,
+                psi * t,
+                q,
+                q**2,
+                q * t,
+            ],
+            axis=-1,
+        )

@@ -49,6 +49,8 @@ VALID = [
     *[[f"experiment={algo}_ball_in_cup"] for algo in ("power", "cmaes", "fd", "enac")],
     *[[f"algo={algo}", "env=ball_in_cup", "algo.policy=dmp"] for algo in ("fd", "cmaes", "pgpe", "reinforce", "enac")],
     ["algo=power", "algo.policy=linear"],
+    ["experiment=lspi_bicycle"],
+    ["experiment=lspi_bicycle", "env.task=balance"],
 ]
 
 
@@ -95,7 +97,7 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 BAD_INPUT = [
     (["algo=foo"], "algo=foo is not available; choose one of: actor_critic, cmaes, "),
-    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, cartpole, gridworld, standup"),
+    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, bicycle, cartpole, gridworld, standup"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
@@ -159,6 +161,19 @@ BAD_INPUT = [
     (["algo=lspi", "env.actions=discrete", "algo.widths=[inf,inf,inf,inf]"], "algo.widths=[inf, inf, inf, inf]"),
     (["algo=nfq", "env=gridworld"], "algo=nfq needs continuous observations; rlcore/GridWorld-v0 has discrete"),
     (["algo=lspi", "env=gridworld"], "algo=lspi needs continuous observations"),
+    (
+        ["algo=lspi", "env=bicycle"],
+        "algo.centres=[3, 3, 3, 3] is not allowed; one centre count per observation dimension (6)",
+    ),
+    (
+        ["experiment=lspi_cartpole", "algo.basis=bicycle"],
+        "the bicycle's features need its 6 observations (env=bicycle)",
+    ),
+    (["experiment=lspi_bicycle", "algo.basis=tiles"], "algo.basis='tiles' is not allowed; one of ['rbf', 'bicycle']"),
+    (["env=bicycle", "env.actions=continuous"], "env.actions='continuous' is not allowed; the bicycle has discrete"),
+    (["env=bicycle", "env.task=swingup"], "env.task='swingup' is not allowed; one of ['balance', 'goal']"),
+    (["experiment=lspi_bicycle", "env.train_start_spread=[1,2]"], "env.train_start_spread=[1.0, 2.0] is not allowed"),
+    (["experiment=lspi_bicycle", "env.train_max_episode_steps=-1"], "train_max_episode_steps >= 0"),
     # run and sweep dirs that cannot be made, checked before anything is written; Optuna's settings
     (["hydra.run.dir=${oops}"], "hydra.run.dir cannot be resolved: Interpolation key 'oops' not found"),
     (

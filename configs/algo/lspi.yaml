@@ -5,6 +5,7 @@ defaults:
   - /schema/algo/lspi@_here_
   - _self_
 
+basis: rbf              # rbf (the Gaussian grid below) | bicycle (Lagoudakis & Parr's 20 bicycle features)
 gamma: 0.95
 n_random_episodes: 100  # random-action episodes collected before policy iteration
 max_iterations: 20      # at most this many LSTDQ solves ...

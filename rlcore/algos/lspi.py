@@ -1,8 +1,10 @@
-"""Least-squares policy iteration (Lagoudakis & Parr 2003) with Gaussian RBF features.
+"""Least-squares policy iteration (Lagoudakis & Parr 2003) with Gaussian RBF or bicycle features.
 
 Seed 002, "Bellman residual" and "LSPI" (p.67-70). Q(s, a) = w^T phi(s, a), where phi(s, a) is
-the RBF vector of s (:mod:`rlcore.features`; with ``constant`` and ``linear`` also a 1 and the
-scaled state) in the block of action a and zeros elsewhere. The first ``n_random_episodes``
+the feature vector of s in the block of action a and zeros elsewhere: with ``basis=rbf`` the RBF
+vector of s (:mod:`rlcore.features`; with ``constant`` and ``linear`` also a 1 and the scaled
+state), with ``basis=bicycle`` Lagoudakis & Parr's 20 functions of the bicycle's state (seed 002
+p.73; the RBF keys are then unused). The first ``n_random_episodes``
 training episodes act uniformly at random; the first ``update()`` after them runs policy
 iteration on that fixed batch of transitions (s, a, r, s')::
 
@@ -28,12 +30,15 @@ import numpy as np
 from rlcore import sizes
 from rlcore.algos.base import StepLearner
 from rlcore.errors import check_discount, require
-from rlcore.features import RBFConfig, RBFFeatures
+from rlcore.features import BicycleFeatures, RBFConfig, RBFFeatures
+
+BASES = ("rbf", "bicycle")
 
 
 @dataclass
 class LSPIConfig(RBFConfig):
     name: str = "lspi"
+    basis: str = "rbf"
     gamma: float = 0.95
     n_random_episodes: int = 100
     max_iterations: int = 20
@@ -42,6 +47,7 @@ class LSPIConfig(RBFConfig):
 
     def __post_init__(self):
         super().__post_init__()
+        require(self.basis in BASES, "basis", self.basis, f"one of {list(BASES)}")
         check_discount(self.gamma)
         require(self.n_random_episodes >= 1, "n_random_episodes", self.n_random_episodes, "n_random_episodes >= 1")
         require(self.max_iterations >= 1, "max_iterations", self.max_iterations, "max_iterations >= 1")
@@ -55,26 +61,41 @@ def lstdq(features: np.ndarray, rewards: np.ndarray, next_features: np.ndarray, 
     return np.linalg.solve(a_matrix, features.T @ rewards)
 
 
+def features_of(config: LSPIConfig, obs_dim: int) -> RBFFeatures | BicycleFeatures:
+    """The state features ``config.basis`` names, for observations of ``obs_dim`` values."""
+    if config.basis == "rbf":
+        return RBFFeatures.from_config(config, obs_dim)
+    require(
+        obs_dim == BicycleFeatures.obs_dim,
+        "algo.basis",
+        config.basis,
+        f"the bicycle's features need its {BicycleFeatures.obs_dim} observations (env=bicycle), not {obs_dim}",
+    )
+    return BicycleFeatures()
+
+
 class LSPI(StepLearner):
     actions = "discrete"
 
     @classmethod
     def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
         """LSTD-Q's k x k matrix, k = features per action x actions."""
+        if config.basis == "bicycle":
+            return {}
         k = (sizes.grid_points(config.centres) + 1) * int(action_space.n)
         return {"centres": k * k * sizes.FLOAT64}
 
     def __init__(self, config: LSPIConfig, observation_space: gym.Space, action_space: gym.Space, seed: int):
         self.config = config
         self.n_actions = int(action_space.n)
-        self.rbf = RBFFeatures.from_config(config, observation_space.shape[0])
+        self.features = features_of(config, observation_space.shape[0])
         self.rng = np.random.default_rng(seed)
         self.weights = None  # (rbf.size, n_actions) once policy iteration has run
         self.transitions: list[tuple[np.ndarray, int, float, np.ndarray, bool]] = []
         self.episodes_seen = 0
 
     def q_values(self, states: np.ndarray) -> np.ndarray:
-        return self.rbf(states) @ self.weights
+        return self.features(states) @ self.weights
 
     def act(self, obs: np.ndarray, explore: bool) -> int:
         if self.weights is None:
@@ -95,10 +116,10 @@ class LSPI(StepLearner):
         obs, actions, rewards, next_obs, terminated = (
             np.array(column) for column in zip(*self.transitions, strict=True)
         )
-        state_features, next_state_features = self.rbf(obs), self.rbf(next_obs)
+        state_features, next_state_features = self.features(obs), self.features(next_obs)
         next_state_features[terminated] = 0.0
         features = self.state_action_features(state_features, actions)
-        weights = np.zeros(self.rbf.size * self.n_actions)
+        weights = np.zeros(self.features.size * self.n_actions)
         for iterations in range(1, config.max_iterations + 1):  # noqa: B007 (reported below)
             next_actions = (next_state_features @ weights.reshape(self.n_actions, -1).T).argmax(axis=1)
             next_features = self.state_action_features(next_state_features, next_actions)

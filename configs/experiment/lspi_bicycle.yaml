@@ -1,0 +1,23 @@
+# @package _global_
+# LSPI riding Randløv & Alstrøm's bicycle to a goal 1 km away, as Lagoudakis & Parr (2003) set it
+# up: 5000 short random-action episodes, their 20 basis functions per action, discount 0.8.
+# python train.py experiment=lspi_bicycle   (env.task=balance: balancing alone)
+# This does not reproduce the paper's result: see docs/bicycle.md.
+defaults:
+  - override /env: bicycle
+  - override /algo: lspi
+
+env:
+  task: goal
+  train_start_spread: [0.2, 1.0, 1.0, 3.0, 3.14159]  # lean, its rate, handlebar, its rate, heading
+  train_max_episode_steps: 20                         # random episodes cut after 20 steps (0.2 s)
+
+algo:
+  basis: bicycle
+  gamma: 0.8
+  n_random_episodes: 5000
+  tolerance: 1.0e-5
+
+trainer:
+  episodes_per_iteration: 5000  # one update: policy iteration on the whole random batch
+  max_episodes: 5000            # the greedy policy is fixed afterwards; one evaluation decides
