@@ -32,6 +32,7 @@ class TrainerConfig:
     eval_episodes: int = 5
     stop_when_solved: bool = True
     eval_stop_at_failure: bool = False
+    eval_success_threshold: float = 1.0
     checkpoint_every: int = 1
     progress: bool = True
     torch_threads: int = 1
@@ -48,6 +49,12 @@ class TrainerConfig:
             "rollout_workers",
         ):
             require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
+        require(
+            0 < self.eval_success_threshold <= 1,
+            "eval_success_threshold",
+            self.eval_success_threshold,
+            "0 < eval_success_threshold <= 1 (the fraction of evaluation episodes that must succeed)",
+        )
 
 
 @dataclass

@@ -7,12 +7,14 @@ population that ``algo.ask()`` returns -- batched across ``rollout_workers`` pro
 episode from its own seeded start state -- and hands the episodes to ``algo.tell()``.
 
 Every ``eval_every`` iterations the greedy policy is run on ``eval_episodes`` fixed start states;
-the first evaluation in which all of them succeed sets ``episodes_to_solve`` (training episodes
-consumed so far), the number the seeds measure learning by.
+the first evaluation in which at least ``eval_success_threshold`` of them succeed (default 1.0:
+all of them) sets ``episodes_to_solve`` (training episodes consumed so far), the number the seeds
+measure learning by.
 """
 
 from __future__ import annotations
 
+import math
 import os
 import random
 import time
@@ -154,17 +156,19 @@ class Trainer:
     def _evaluate(self) -> dict[str, float]:
         """Greedy episodes from fixed start states (the same ones at every evaluation).
 
-        With ``eval_stop_at_failure`` an evaluation ends at its first unsuccessful episode: its
-        success rate is below 1.0 either way, so ``episodes_to_solve`` is the same, and the
-        episodes not run are not averaged into ``eval/mean_reward``. The evaluation that ends
-        the run always runs every episode (it gives ``final_eval_return``).
+        With ``eval_stop_at_failure`` an evaluation ends as soon as too many episodes have failed
+        for it to reach ``eval_success_threshold``: it falls short either way, so
+        ``episodes_to_solve`` is the same, and the episodes not run are not averaged into
+        ``eval/mean_reward``. The evaluation that ends the run always runs every episode (it
+        gives ``final_eval_return``).
         """
         seeds = [self.seed + EVAL_SEED_OFFSET + k for k in range(self.config.eval_episodes)]
+        needed = self.successes_needed()
         if self.config.eval_stop_at_failure and not self._done():
             results = []
             for seed in seeds:
                 results += self._greedy_episodes([seed])
-                if not results[-1][2]:
+                if sum(not success for *_, success in results) > len(seeds) - needed:
                     break
         else:
             results = self._greedy_episodes(seeds)
@@ -173,13 +177,17 @@ class Trainer:
         progress = self.progress
         progress.last_eval_return = float(np.mean(returns))
         progress.last_eval_iteration = progress.iterations
-        if success_rate == 1.0 and progress.episodes_to_solve is None:
+        if sum(successes) >= needed and progress.episodes_to_solve is None:
             progress.episodes_to_solve = progress.episodes
         return {
             "eval/mean_reward": progress.last_eval_return,
             "eval/mean_ep_length": float(np.mean(lengths)),
             "eval/success_rate": success_rate,
         }
+
+    def successes_needed(self) -> int:
+        """Successful evaluation episodes that solve the task: ``eval_success_threshold`` of them."""
+        return math.ceil(self.config.eval_success_threshold * self.config.eval_episodes - 1e-9)
 
     def _greedy_episodes(self, seeds: list[int]) -> list[tuple[float, int, bool]]:
         """(return, length, success) of the greedy policy from each seeded start state."""

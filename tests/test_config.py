@@ -161,6 +161,8 @@ BAD_INPUT = [
     (["algo=lspi", "env.actions=discrete", "algo.widths=[inf,inf,inf,inf]"], "algo.widths=[inf, inf, inf, inf]"),
     (["algo=nfq", "env=gridworld"], "algo=nfq needs continuous observations; rlcore/GridWorld-v0 has discrete"),
     (["algo=lspi", "env=gridworld"], "algo=lspi needs continuous observations"),
+    (["trainer.eval_success_threshold=0"], "trainer.eval_success_threshold=0.0 is not allowed; 0 < eval_success"),
+    (["trainer.eval_success_threshold=1.5"], "trainer.eval_success_threshold=1.5 is not allowed; 0 < eval_success"),
     (
         ["algo=lspi", "env=bicycle"],
         "algo.centres=[3, 3, 3, 3] is not allowed; one centre count per observation dimension (6)",

@@ -77,3 +77,20 @@ def test_evaluations_that_stop_at_failure_solve_at_the_same_episode(tmp_path, ov
     assert [e for e, _ in lengths] == [e for e, _ in lengths_short]  # an evaluation at every iteration
     assert lengths_short[-1] == lengths[-1]  # the solving evaluation runs all its episodes
     assert any(s != f for s, f in zip(lengths_short, lengths, strict=True))  # others stopped early
+
+
+def test_a_success_threshold_solves_at_the_first_evaluation_that_reaches_it(tmp_path):
+    overrides = ["algo=cmaes", "trainer.rollout_workers=1", "seed=2"]  # 1 of 5 starts balanced an iteration early
+    train(tmp_path / "all", *overrides)
+    with (tmp_path / "all" / "metrics.csv").open() as rows:
+        rates = [
+            (int(r["episodes"]), float(r["value"])) for r in csv.DictReader(rows) if r["tag"] == "eval/success_rate"
+        ]
+    first_at_20 = next(episodes for episodes, rate in rates if rate >= 0.2)
+    assert first_at_20 < read_summary(tmp_path / "all")["episodes_to_solve"]  # some start failed there
+    for stop_at_failure in ("false", "true"):
+        run_dir = tmp_path / f"threshold-{stop_at_failure}"
+        train(
+            run_dir, *overrides, "trainer.eval_success_threshold=0.2", f"trainer.eval_stop_at_failure={stop_at_failure}"
+        )
+        assert read_summary(run_dir)["episodes_to_solve"] == first_at_20

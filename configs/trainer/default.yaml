@@ -6,8 +6,9 @@ max_episodes: 300          # training budget, in episodes
 episodes_per_iteration: 5  # episodes between two updates (policy search: its population instead)
 eval_every: 1              # evaluate the greedy policy every this many iterations
 eval_episodes: 5           # greedy episodes per evaluation, from fixed start states
-stop_when_solved: true     # end the run at its first evaluation with success rate 1.0
-eval_stop_at_failure: false  # end an evaluation at its first failed episode (same episodes_to_solve, less time)
+stop_when_solved: true     # end the run at its first evaluation that solves the task
+eval_success_threshold: 1.0  # the fraction of evaluation episodes that must succeed to solve it
+eval_stop_at_failure: false  # end an evaluation once it cannot reach the threshold (same episodes_to_solve, less time)
 checkpoint_every: 1        # iterations between checkpoints
 progress: true             # progress bar on the console
 torch_threads: 1           # small networks run fastest on one thread
