@@ -15,6 +15,7 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, OmegaConf
 
 from rlcore.algos import ALGORITHMS
+from rlcore.dmp import DEMONSTRATION_ENVS
 from rlcore.envs import ball_in_cup, bicycle, gridworld
 from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
@@ -149,7 +150,8 @@ class StandUpConfig:
 
 @dataclass
 class BallInCupConfig:
-    """``rlcore/BallInCup-v0``, the arm with a cup and a ball on a string; one task, continuous actions."""
+    """``rlcore/BallInCup-v0``, the arm with a cup and a ball on a string: ``catch`` (the easy,
+    deterministic variant) or ``catch_noisy`` (noisy starts); continuous actions."""
 
     name: str = "ball_in_cup"
     id: str = "rlcore/BallInCup-v0"
@@ -158,7 +160,7 @@ class BallInCupConfig:
     max_episode_steps: int = 250
 
     def __post_init__(self):
-        require(self.task == "catch", "task", self.task, "the ball-in-cup arm has one task: catch")
+        require(self.task in ball_in_cup.TASKS, "task", self.task, f"one of {list(ball_in_cup.TASKS)}")
         require(self.actions == "continuous", "actions", self.actions, "the arm takes continuous accelerations only")
         demonstration_steps = round(ball_in_cup.DEMONSTRATION_DURATION / ball_in_cup.CONTROL_PERIOD)
         require(
@@ -169,7 +171,7 @@ class BallInCupConfig:
         )
 
     def make_kwargs(self, training: bool = False) -> dict[str, Any]:
-        return {"max_episode_steps": self.max_episode_steps}
+        return {"task": self.task, "max_episode_steps": self.max_episode_steps}
 
 
 @dataclass
@@ -280,10 +282,11 @@ def validate(cfg: DictConfig) -> Experiment:
     )
     if getattr(groups["algo"], "policy", None) == "dmp":
         require(
-            groups["algo"].demonstration == groups["env"].name,
+            DEMONSTRATION_ENVS[groups["algo"].demonstration] == groups["env"].name,
             "algo.demonstration",
             groups["algo"].demonstration,
-            f"it is a demonstration for env={groups['algo'].demonstration}, not env={groups['env'].name}: "
+            f"it is a demonstration for env={DEMONSTRATION_ENVS[groups['algo'].demonstration]}, "
+            f"not env={groups['env'].name}: "
             "use that env, or algo.policy=linear",
         )
     return Experiment(

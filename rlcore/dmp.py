@@ -30,7 +30,14 @@ import numpy as np
 from rlcore.envs import ball_in_cup
 
 # Demonstrations to imitate, by name: each returns (dt, joint angles every dt from start to goal).
-DEMONSTRATIONS = {"ball_in_cup": lambda: (ball_in_cup.CONTROL_PERIOD, ball_in_cup.demonstration())}
+DEMONSTRATIONS = {
+    "ball_in_cup": lambda: (ball_in_cup.CONTROL_PERIOD, ball_in_cup.demonstration()),
+    "ball_in_cup_far": lambda: (
+        ball_in_cup.CONTROL_PERIOD,
+        ball_in_cup.demonstration(ball_in_cup.FAR_DEMONSTRATION_SCALE),
+    ),
+}
+DEMONSTRATION_ENVS = {"ball_in_cup": "ball_in_cup", "ball_in_cup_far": "ball_in_cup"}  # the env each is for
 
 ALPHA_Z = 25.0
 BETA_Z = ALPHA_Z / 4

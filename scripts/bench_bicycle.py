@@ -8,7 +8,9 @@ episodes of at most ``env.max_episode_steps`` steps (72000, 720 s) from the upri
 with its own noise. Per seed: the fraction of test episodes that reach the goal (task ``goal``) or
 do not fall (task ``balance``), and the mean balancing steps -- the paper's "probability of
 success" (about 95%) and "expected number of balancing steps" (about 70000). Results go to
-``benchmarks/bicycle_<name>.{json,md}`` with the commit and the machine.
+``benchmarks/bicycle_<name>.{json,md}`` with the commit and the machine, with the keys of
+``bench_learning.py``'s results too (the runs' own ``episodes_to_solve``), so that
+``bench_table.py`` lists it beside the others.
 """
 
 from __future__ import annotations
@@ -27,6 +29,10 @@ from rlcore.episode import run_episode
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
 TEST_SEED_OFFSET = 2_000_000  # test episodes' noise, apart from training's and evaluation's
+PAPER = {
+    "goal": "Lagoudakis & Parr: about 95% of test episodes reach the goal, about 70000 balancing steps",
+    "balance": "Lagoudakis & Parr report the goal task (balancing included)",
+}
 
 
 def test_seed(run_dir, seed: int, tests: int) -> dict:
@@ -56,10 +62,13 @@ def main() -> None:
     name = "bicycle_" + (args.name or "_".join(o.replace("=", "-") for o in args.overrides) or "default")
     runs, commit = ROOT / "runs" / "bench" / name, git_commit()
     seeds = range(args.first_seed, args.first_seed + args.seeds)
+    if args.first_seed:
+        name += f"_seeds-{seeds.start}-{seeds.stop - 1}"
 
-    results = []
+    results, summaries = [], []
     for seed in seeds:
         summary = run_train_seed(overrides, runs / f"seed{seed}", seed, commit)
+        summaries.append(summary)
         tested = test_seed(runs / f"seed{seed}", seed, args.tests)
         tested.update(seed=seed, success_rate=float(np.mean(tested["successes"])), wall_time_s=summary["wall_time_s"])
         tested["mean_steps"] = float(np.mean(tested["steps"]))
@@ -69,13 +78,16 @@ def main() -> None:
     rate_median, rate_q25, rate_q75 = median_iqr([r["success_rate"] for r in results])
     steps_median, steps_q25, steps_q75 = median_iqr([r["mean_steps"] for r in results])
     task = results[0]["task"]
+    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
+    solved_median, solved_q25, solved_q75 = median_iqr(solved)
+    wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
     result = {
         **provenance(),
         "commit": commit,
         "rlcore_version": rlcore.__version__,
         "name": name,
         "overrides": overrides,
-        "seeds": list(seeds),
+        "seeds": args.seeds,
         "tests_per_seed": args.tests,
         "task": task,
         "success_rate_median": rate_median,
@@ -83,7 +95,15 @@ def main() -> None:
         "mean_steps_median": steps_median,
         "mean_steps_iqr": [steps_q25, steps_q75],
         "seeds_with_success_rate_at_least_0.9": sum(r["success_rate"] >= 0.9 for r in results),
+        "paper": PAPER[task],
+        "first_seed": args.first_seed,
+        "solved": len(solved),
+        "episodes_to_solve_median": solved_median,
+        "episodes_to_solve_iqr": [solved_q25, solved_q75],
+        "wall_time_s_median": wall_median,
+        "wall_time_s_iqr": [wall_q25, wall_q75],
         "runs": results,
+        "summaries": summaries,
     }
     out = ROOT / "benchmarks"
     out.mkdir(exist_ok=True)

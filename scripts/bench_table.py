@@ -25,10 +25,14 @@ def main() -> None:
             f"| `{' '.join(result['overrides'])}` | {first}-{first + result['seeds'] - 1} "
             f"| {result['solved']}/{result['seeds']} "
             f"| {median} | {iqr} "
-            f"| {result['wall_time_s_median']:.1f} | {result['commit']} | [details](benchmarks/{path.stem}.md) |"
+            f"| {result['wall_time_s_median']:.1f} | {result.get('paper', '')} | {result['commit']} "
+            f"| [details](benchmarks/{path.stem}.md) |"
         )
-    print("| overrides | seeds | solved | median episodes to solve | IQR | median wall time (s) | commit | details |")
-    print("|---|---|---|---|---|---|---|---|")
+    print(
+        "| overrides | seeds | solved | median episodes to solve | IQR | median wall time (s) | paper | commit "
+        "| details |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|")
     print("\n".join(rows))
 
 

@@ -4,6 +4,6 @@ defaults:
   - /schema/env/ball_in_cup@_here_
   - _self_
 
-task: catch            # the only task: swing the ball up and catch it in the cup
+task: catch            # catch (the easy variant: one deterministic start) | catch_noisy (noisy starts)
 actions: continuous    # joint accelerations (rad/s^2), tracked by the arm's PD servos
 max_episode_steps: 250 # 2.5 s at 100 Hz

@@ -21,3 +21,4 @@ algo:
 trainer:
   episodes_per_iteration: 5000  # one update: policy iteration on the whole random batch
   max_episodes: 5000            # the greedy policy is fixed afterwards; one evaluation decides
+  eval_success_threshold: 0.8   # 4 of the 5 evaluation rides: the noise makes even good riders crash

@@ -1,0 +1,25 @@
+# @package _global_
+# eNAC on the ball-in-cup arm that needs learning: noisy starts, and a demonstration far from a
+# catch (the ball does not reach the rim). Solved when the greedy swing catches from 4 of the 5
+# fixed noisy evaluation starts: python train.py experiment=enac_ball_in_cup_noisy
+defaults:
+  - override /algo: enac
+  - override /env: ball_in_cup
+
+env:
+  task: catch_noisy
+
+algo:
+  policy: dmp
+  demonstration: ball_in_cup_far
+  exploration: gaussian  # noise on the accelerations at every step
+  sigma0: 10.0         # exploration, rad/s^2: swept over 5, 10, 20 on seeds 0-4 (docs/ball_in_cup.md)
+  step_size: 300.0     # in DMP weight units
+  learn_sigma: false
+
+trainer:
+  max_episodes: 200            # rollouts (the real robot needed about 75 with PoWER)
+  eval_episodes: 5             # the 5 fixed noisy evaluation starts ...
+  eval_success_threshold: 0.8  # ... 4 of which must catch
+  eval_stop_at_failure: true   # an evaluation ends once 2 have missed
+  rollout_workers: 1
