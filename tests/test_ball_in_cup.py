@@ -31,8 +31,27 @@ def imitation_layout():
     return dmp_layout(PoWERConfig(), env.observation_space, env.action_space)
 
 
-def test_env_checker_passes():
-    check_env(make().unwrapped, skip_render_check=True)
+@pytest.mark.parametrize("task", ball_in_cup.TASKS)
+def test_env_checker_passes(task):
+    check_env(make(task=task).unwrapped, skip_render_check=True)
+
+
+def test_noisy_starts_move_the_arm_a_little_and_swing_the_ball_on_its_taut_string():
+    env = make(task="catch_noisy")
+    starts = []
+    for seed in range(20):
+        obs, _ = env.reset(seed=seed)
+        raw = env.unwrapped
+        anchor = raw.data.site("anchor").xpos[[0, 2]]
+        assert np.linalg.norm(obs[6:] - anchor) == pytest.approx(ball_in_cup.STRING_LENGTH, abs=1e-4)
+        ball_velocity = raw.data.qvel[raw._ball_qvel]
+        assert abs(ball_velocity @ (obs[6:] - anchor)) < 1e-6  # along the ball's circle
+        assert np.abs(obs[:3]).max() <= ball_in_cup.ARM_ANGLE_NOISE + 1e-6
+        assert np.abs(obs[3:6]).max() <= ball_in_cup.ARM_VELOCITY_NOISE + 1e-6
+        starts.append(obs)
+    spread = np.ptp(np.array(starts), axis=0)
+    assert spread[:6].min() > 0.5 * ball_in_cup.ARM_ANGLE_NOISE and spread[6] > 0.02  # they differ
+    np.testing.assert_array_equal(make(task="catch").reset(seed=3)[0], make(task="catch").reset(seed=4)[0])
 
 
 def test_the_ball_hangs_below_the_cup_at_rest():
@@ -128,6 +147,21 @@ def test_dmp_score_vector_is_the_gaussian_score_of_its_accelerations():
     psi = score_vectors(layout, theta, np.log(sigma), [episode], "gaussian")[0]
     residual = (actions - offset - jacobian @ theta) / sigma**2
     np.testing.assert_allclose(psi[: layout.size], np.einsum("tdn,td->n", jacobian, residual), rtol=1e-8)
+
+
+def test_the_far_demonstration_does_not_bring_the_ball_to_the_rim_from_the_noisy_starts():
+    env = make(task="catch_noisy")
+    layout = dmp_layout(PoWERConfig(demonstration="ball_in_cup_far"), env.observation_space, env.action_space)
+    rollouts = Rollouts("rlcore/BallInCup-v0", {"task": "catch_noisy"}, layout, workers=1)
+    episodes = rollouts.run([RolloutTask(theta=np.array(layout.imitation), env_seed=s) for s in range(5)])
+    assert [e.episode_return for e in episodes] == [0.0] * 5 and not any(e.success for e in episodes)
+
+
+def test_power_learns_to_catch_from_4_of_5_noisy_starts(run_dir):
+    train(run_dir, "experiment=power_ball_in_cup_noisy", "seed=4", "trainer.max_episodes=40")
+    summary = read_summary(run_dir)
+    assert summary["episodes_to_solve"] is not None, f"not caught from 4 of 5 noisy starts in 40 rollouts: {summary}"
+    assert summary["final_eval_return"] > 0.78 * 0.8  # the passes of at least 4 of 5 inside the cup's walls
 
 
 def test_power_catches_the_ball_and_evaluate_replays_it(run_dir):

@@ -15,6 +15,8 @@ from rlcore.envs.bicycle import ACTIONS, FALL_ANGLE, BicycleEnv, L
 from rlcore.errors import ConfigError
 from rlcore.features import BicycleFeatures
 
+from .conftest import read_summary, train
+
 
 def steer_into_the_lean(obs: np.ndarray, lean_per_goal_angle: float = 0.0) -> int:
     """A hand-written bang-bang controller: turn the handlebar towards a target angle that grows
@@ -141,3 +143,15 @@ def test_lspi_with_the_bicycle_features_reaches_the_lstdq_fixed_point_of_its_gre
 def test_the_bicycle_features_need_the_bicycles_observations():
     with pytest.raises(ConfigError, match="the bicycle's features need its 6 observations"):
         LSPI(LSPIConfig(basis="bicycle"), gym.spaces.Box(-1, 1, (4,)), gym.spaces.Discrete(3), seed=0)
+
+
+def test_nfq_acts_on_the_bicycles_float64_observations(run_dir):
+    train(
+        run_dir,
+        "algo=nfq",
+        "env=bicycle",
+        "trainer.max_episodes=2",
+        "trainer.eval_episodes=1",
+        "env.max_episode_steps=100",
+    )
+    assert read_summary(run_dir)["total_episodes"] == 2

@@ -50,6 +50,7 @@ VALID = [
     *[[f"algo={algo}", "env=ball_in_cup", "algo.policy=dmp"] for algo in ("fd", "cmaes", "pgpe", "reinforce", "enac")],
     ["algo=power", "algo.policy=linear"],
     ["experiment=lspi_bicycle"],
+    *[[f"experiment={algo}_ball_in_cup_noisy"] for algo in ("power", "cmaes", "fd", "enac")],
     ["experiment=lspi_bicycle", "env.task=balance"],
 ]
 
@@ -268,9 +269,16 @@ BAD_INPUT = [
     (["experiment=power_ball_in_cup", "algo.sigma=0"], "algo.sigma=0.0 is not allowed; sigma > 0"),
     (["experiment=power_ball_in_cup", "algo.n_best=0"], "algo.n_best=0 is not allowed; n_best >= 1"),
     (["experiment=power_ball_in_cup", "algo.basis_functions=1"], "basis_functions >= 2"),
-    (["experiment=power_ball_in_cup", "algo.demonstration=juggle"], "one of ['ball_in_cup']"),
+    (["experiment=power_ball_in_cup", "algo.demonstration=juggle"], "one of ['ball_in_cup', 'ball_in_cup_far']"),
     (["experiment=power_ball_in_cup", "env.max_episode_steps=100"], "at least 200 (the demonstration's length)"),
-    (["experiment=power_ball_in_cup", "env.task=balance"], "the ball-in-cup arm has one task: catch"),
+    (
+        ["experiment=power_ball_in_cup", "env.task=balance"],
+        "env.task='balance' is not allowed; one of ['catch', 'catch_noisy']",
+    ),
+    (
+        ["experiment=power_ball_in_cup_noisy", "env=cartpole"],
+        "it is a demonstration for env=ball_in_cup, not env=cartpole",
+    ),
     (["algo=fd", "algo.policy=rbf"], "algo.policy='rbf' is not allowed; one of ['linear', 'mlp', 'dmp']"),
     (["env.observation=pixels"], "env.observation='pixels' is not allowed; one of ['angle', 'sincos']"),
     (["algo.input_scale=[1,0]"], "algo.input_scale=[1.0, 0.0] is not allowed; empty (standardise on the data) or"),

@@ -82,7 +82,7 @@ class NFQ(StepLearner):
         if explore and self.rng.random() < self.config.epsilon:
             return int(self.rng.integers(self.n_actions))
         with torch.no_grad():
-            return int(self.q(torch.from_numpy(obs)).argmax())
+            return int(self.q(torch.from_numpy(np.asarray(obs, dtype=np.float32))).argmax())  # the networks are float32
 
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
         self.buffer.add(obs, action, reward, next_obs, terminated)

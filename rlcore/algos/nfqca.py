@@ -123,7 +123,7 @@ class NFQCA(StepLearner):
 
     def act(self, obs: np.ndarray, explore: bool) -> np.ndarray:
         with torch.no_grad():
-            unit_action = self.actor(torch.from_numpy(obs)).numpy()
+            unit_action = self.actor(torch.from_numpy(np.asarray(obs, dtype=np.float32))).numpy()
         if explore:
             noise = self.config.exploration_noise * self.rng.standard_normal(unit_action.shape)
             unit_action = np.clip(unit_action + noise, -1.0, 1.0)
