@@ -151,6 +151,7 @@ def test_nfq_acts_on_the_bicycles_float64_observations(run_dir):
         "algo=nfq",
         "env=bicycle",
         "trainer.max_episodes=2",
+        "trainer.episodes_per_iteration=2",
         "trainer.eval_episodes=1",
         "env.max_episode_steps=100",
     )
