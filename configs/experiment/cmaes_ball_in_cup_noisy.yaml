@@ -12,7 +12,7 @@ env:
 algo:
   policy: dmp
   demonstration: ball_in_cup_far
-  sigma0: 60.0         # exploration, DMP weight units: swept over 30, 60, 100 on seeds 0-4 (docs/ball_in_cup.md)
+  sigma0: 100.0        # exploration, DMP weight units: the best of 30, 60, 100 on seeds 0-4 (docs/ball_in_cup.md)
 
 trainer:
   max_episodes: 200            # rollouts (the real robot needed about 75 with PoWER)

@@ -12,7 +12,7 @@ env:
 algo:
   policy: dmp
   demonstration: ball_in_cup_far
-  perturbation: 300.0  # exploration, DMP weight units: swept over 100, 300, 600 on seeds 0-4 (docs/ball_in_cup.md)
+  perturbation: 600.0  # exploration, DMP weight units: the best of 100, 300, 600 on seeds 0-4 (docs/ball_in_cup.md)
   step_size: 1000.0
 
 trainer:

@@ -11,7 +11,7 @@ env:
 
 algo:
   demonstration: ball_in_cup_far
-  sigma: 60.0          # exploration, DMP weight units: swept over 30, 60, 100 on seeds 0-4 (docs/ball_in_cup.md)
+  sigma: 60.0          # exploration, DMP weight units: the best of 30, 60, 100 on seeds 0-4 (docs/ball_in_cup.md)
   n_best: 3            # the best rollouts so far that the update weighs (10: fewer seeds solved)
 
 trainer:
