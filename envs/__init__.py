@@ -15,36 +15,21 @@ import gymnasium as gym
 if "DISPLAY" not in os.environ:
     os.environ.setdefault("MUJOCO_GL", "egl")
 
-# The cart-pole steps in tight loops: it passes gymnasium's env checker in the tests, so the
-# passive checker and order-enforcing wrappers are left off and only TimeLimit remains.
-gym.register(
-    id="rlcore/CartPole-v0",
-    entry_point="rlcore.envs.cartpole:CartPoleEnv",
-    max_episode_steps=1000,
-    disable_env_checker=True,
-    order_enforce=False,
-)
-gym.register(
-    id="rlcore/StandUp-v0",
-    entry_point="rlcore.envs.standup:StandUpEnv",
-    max_episode_steps=250,
-    disable_env_checker=True,
-    order_enforce=False,
-)
-gym.register(
-    id="rlcore/BallInCup-v0",
-    entry_point="rlcore.envs.ball_in_cup:BallInCupEnv",
-    max_episode_steps=250,
-    disable_env_checker=True,
-    order_enforce=False,
-)
-gym.register(
-    id="rlcore/Bicycle-v0",
-    entry_point="rlcore.envs.bicycle:BicycleEnv",
-    max_episode_steps=72000,
-    disable_env_checker=True,
-    order_enforce=False,
-)
+# These step in tight loops and pass gymnasium's env checker in the tests, so the passive checker
+# and order-enforcing wrappers are left off and only TimeLimit remains.
+for env_id, entry_point, max_episode_steps in (
+    ("rlcore/CartPole-v0", "rlcore.envs.cartpole:CartPoleEnv", 1000),
+    ("rlcore/StandUp-v0", "rlcore.envs.standup:StandUpEnv", 250),
+    ("rlcore/BallInCup-v0", "rlcore.envs.ball_in_cup:BallInCupEnv", 250),
+    ("rlcore/Bicycle-v0", "rlcore.envs.bicycle:BicycleEnv", 72000),
+):
+    gym.register(
+        id=env_id,
+        entry_point=entry_point,
+        max_episode_steps=max_episode_steps,
+        disable_env_checker=True,
+        order_enforce=False,
+    )
 gym.register(id="rlcore/GridWorld-v0", entry_point="rlcore.envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
 # these render rgb_array frames offscreen

@@ -14,7 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from rlcore.provenance import ROOT
+from rlcore.provenance import ROOT, median_iqr
 
 
 def run_train_seed(overrides: list[str], run_dir: Path, seed: int, commit: str) -> dict:
@@ -37,3 +37,18 @@ def run_train_seed(overrides: list[str], run_dir: Path, seed: int, commit: str) 
         flush=True,
     )
     return summary
+
+
+def solve_statistics(summaries: list[dict]) -> dict:
+    """The learning benchmarks' common keys, from the runs' ``summary.json``: how many solved, the
+    median and IQR of ``episodes_to_solve`` over those, and of the wall time over all."""
+    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
+    median, q25, q75 = median_iqr(solved)
+    wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
+    return {
+        "solved": len(solved),
+        "episodes_to_solve_median": median,
+        "episodes_to_solve_iqr": [q25, q75],
+        "wall_time_s_median": wall_median,
+        "wall_time_s_iqr": [wall_q25, wall_q75],
+    }

@@ -24,7 +24,7 @@ import numpy as np
 import rlcore
 from rlcore.algos.base import GreedyPolicy
 from rlcore.api import load_run
-from rlcore.bench import run_train_seed
+from rlcore.bench import run_train_seed, solve_statistics
 from rlcore.episode import run_episode
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
@@ -78,9 +78,6 @@ def main() -> None:
     rate_median, rate_q25, rate_q75 = median_iqr([r["success_rate"] for r in results])
     steps_median, steps_q25, steps_q75 = median_iqr([r["mean_steps"] for r in results])
     task = results[0]["task"]
-    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
-    solved_median, solved_q25, solved_q75 = median_iqr(solved)
-    wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
     result = {
         **provenance(),
         "commit": commit,
@@ -97,11 +94,7 @@ def main() -> None:
         "seeds_with_success_rate_at_least_0.9": sum(r["success_rate"] >= 0.9 for r in results),
         "paper": PAPER[task],
         "first_seed": args.first_seed,
-        "solved": len(solved),
-        "episodes_to_solve_median": solved_median,
-        "episodes_to_solve_iqr": [solved_q25, solved_q75],
-        "wall_time_s_median": wall_median,
-        "wall_time_s_iqr": [wall_q25, wall_q75],
+        **solve_statistics(summaries),
         "runs": results,
         "summaries": summaries,
     }

@@ -15,8 +15,8 @@ import argparse
 import json
 from concurrent.futures import ThreadPoolExecutor
 
-from rlcore.bench import run_train_seed
-from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
+from rlcore.bench import run_train_seed, solve_statistics
+from rlcore.provenance import ROOT, git_commit, provenance
 
 
 def main() -> None:
@@ -38,9 +38,9 @@ def main() -> None:
     with ThreadPoolExecutor(args.jobs) as pool:
         summaries = list(pool.map(lambda s: run_train_seed(args.overrides, runs / f"seed{s}", s, commit), seeds))
 
-    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
-    median, q25, q75 = median_iqr(solved)
-    wall_median, wall_q25, wall_q75 = median_iqr([s["wall_time_s"] for s in summaries])
+    statistics = solve_statistics(summaries)
+    median, (q25, q75) = statistics["episodes_to_solve_median"], statistics["episodes_to_solve_iqr"]
+    wall_median, (wall_q25, wall_q75) = statistics["wall_time_s_median"], statistics["wall_time_s_iqr"]
     result = {
         **provenance(),
         "commit": commit,  # the code the runs ran, whatever was edited while they did
@@ -49,11 +49,7 @@ def main() -> None:
         "seeds": args.seeds,
         "first_seed": args.first_seed,
         "jobs": args.jobs,
-        "solved": len(solved),
-        "episodes_to_solve_median": median,
-        "episodes_to_solve_iqr": [q25, q75],
-        "wall_time_s_median": wall_median,
-        "wall_time_s_iqr": [wall_q25, wall_q75],
+        **statistics,
         "runs": summaries,
     }
     out = ROOT / "benchmarks"
@@ -68,7 +64,7 @@ def main() -> None:
         f"# Learning benchmark: {' '.join(args.overrides) or 'defaults'}\n\n"
         f"commit {result['commit']}, {result['date']}, {result['machine']}, "
         f"torch {result['torch']}, {args.jobs} run(s) at a time\n\n"
-        f"- solved: **{len(solved)}/{args.seeds}** seeds\n"
+        f"- solved: **{statistics['solved']}/{args.seeds}** seeds\n"
         f"- episodes to solve (solved seeds): median **{median:g}**, IQR {q25:g}-{q75:g}\n"
         f"- wall time per run: median **{wall_median:.1f} s**, IQR {wall_q25:.1f}-{wall_q75:.1f} s\n\n"
         "| seed | episodes_to_solve | total_episodes | total_steps | final_eval_return | wall_time_s |\n"
