@@ -29,13 +29,9 @@ from rlcore.episode import run_episode
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
 TEST_SEED_OFFSET = 2_000_000  # test episodes' noise, apart from training's and evaluation's
-PAPER = {
-    "goal": "Lagoudakis & Parr: about 95% of test episodes reach the goal, about 70000 balancing steps",
-    "balance": "Lagoudakis & Parr report the goal task (balancing included)",
-}
 
 
-def test_seed(run_dir, seed: int, tests: int) -> dict:
+def ride_greedy_policy(run_dir, seed: int, tests: int) -> dict:
     """Ride the greedy policy of the run in ``run_dir`` ``tests`` times; steps, falls, goals."""
     experiment, learner = load_run(run_dir)
     env = gym.make(experiment.env.id, **experiment.env.make_kwargs())
@@ -69,7 +65,7 @@ def main() -> None:
     for seed in seeds:
         summary = run_train_seed(overrides, runs / f"seed{seed}", seed, commit)
         summaries.append(summary)
-        tested = test_seed(runs / f"seed{seed}", seed, args.tests)
+        tested = ride_greedy_policy(runs / f"seed{seed}", seed, args.tests)
         tested.update(seed=seed, success_rate=float(np.mean(tested["successes"])), wall_time_s=summary["wall_time_s"])
         tested["mean_steps"] = float(np.mean(tested["steps"]))
         print(f"  success {tested['success_rate']:.0%}, mean balancing steps {tested['mean_steps']:.0f}", flush=True)
@@ -92,7 +88,6 @@ def main() -> None:
         "mean_steps_median": steps_median,
         "mean_steps_iqr": [steps_q25, steps_q75],
         "seeds_with_success_rate_at_least_0.9": sum(r["success_rate"] >= 0.9 for r in results),
-        "paper": PAPER[task],
         "first_seed": args.first_seed,
         **solve_statistics(summaries),
         "runs": results,

@@ -1,6 +1,9 @@
-"""One markdown table of every learning benchmark in benchmarks/ (as written by bench_learning.py).
+"""One markdown table of every learning benchmark in benchmarks/ (as written by bench_learning.py
+and bench_bicycle.py), with the papers' figures beside the presets that reproduce one.
 
 python scripts/bench_table.py            # prints the table, for the README
+
+Sweeps on tuning seeds live in benchmarks/tuning/ and are not listed.
 """
 
 from __future__ import annotations
@@ -8,6 +11,14 @@ from __future__ import annotations
 import json
 
 from rlcore.provenance import ROOT
+
+# The published figure each preset is measured against, by the preset (the first override).
+PAPERS = {
+    "experiment=power_ball_in_cup": "Kober & Peters 2011: about 75 rollouts on the real robot",
+    "experiment=power_ball_in_cup_noisy": "Kober & Peters 2011: about 75 rollouts on the real robot",
+    "experiment=lspi_bicycle": "Lagoudakis & Parr 2003: about 95% of rides reach the goal",
+    "experiment=hierarchical_standup": "Morimoto & Doya 2001: about 750 trials in simulation",
+}
 
 
 def main() -> None:
@@ -21,11 +32,13 @@ def main() -> None:
         median = f"{result['episodes_to_solve_median']:g}" if solved else "-"
         iqr = f"{q25:g}-{q75:g}" if solved else "-"
         first = result.get("first_seed", 0)
+        preset = result["overrides"][0] if result["overrides"] else ""
         rows.append(
             f"| `{' '.join(result['overrides'])}` | {first}-{first + result['seeds'] - 1} "
             f"| {result['solved']}/{result['seeds']} "
             f"| {median} | {iqr} "
-            f"| {result['wall_time_s_median']:.1f} | {result.get('paper', '')} | {result['commit']} "
+            f"| {result['wall_time_s_median']:.1f} | {PAPERS.get(preset, '')} "
+            f"| {result['commit']} "
             f"| [details](benchmarks/{path.stem}.md) |"
         )
     print(
