@@ -90,7 +90,7 @@ class LSPI(StepLearner):
         self.n_actions = int(action_space.n)
         self.features = features_of(config, observation_space.shape[0])
         self.rng = np.random.default_rng(seed)
-        self.weights = None  # (rbf.size, n_actions) once policy iteration has run
+        self.weights = None  # (features.size, n_actions) once policy iteration has run
         self.transitions: list[tuple[np.ndarray, int, float, np.ndarray, bool]] = []
         self.episodes_seen = 0
 
