@@ -276,7 +276,7 @@ BAD_INPUT = [
         "env.task='balance' is not allowed; one of ['catch', 'catch_noisy']",
     ),
     (
-        ["experiment=power_ball_in_cup_noisy", "env=cartpole"],
+        ["algo=power", "algo.demonstration=ball_in_cup_far"],
         "it is a demonstration for env=ball_in_cup, not env=cartpole",
     ),
     (["algo=fd", "algo.policy=rbf"], "algo.policy='rbf' is not allowed; one of ['linear', 'mlp', 'dmp']"),

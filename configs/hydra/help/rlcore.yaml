@@ -30,8 +30,8 @@ template: |
   trainer.eval_every            evaluate the greedy policy every this many iterations
   trainer.eval_episodes         greedy episodes per evaluation, from fixed start states
   trainer.stop_when_solved      end the run at its first evaluation that solves the task
-  trainer.eval_success_threshold  the fraction of evaluation episodes that must succeed (1.0: all)
-  trainer.eval_stop_at_failure  end an evaluation once it cannot reach the threshold (less time)
+  trainer.eval_success_threshold  the fraction of evaluation episodes that must succeed to solve it
+  trainer.eval_stop_at_failure  end an evaluation once it cannot reach the threshold (same episodes_to_solve, less time)
   trainer.checkpoint_every      iterations between checkpoints
   trainer.progress              progress bar on the console
   trainer.torch_threads         small networks run fastest on one thread
