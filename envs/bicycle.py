@@ -98,6 +98,17 @@ def _sign(x: float) -> float:
     return (x > 0) - (x < 0)
 
 
+def steer_into_the_lean(obs: np.ndarray, lean_per_goal_angle: float = 0.0) -> int:
+    """A hand-written bang-bang controller (the physics tests' and scripts/diagnose_bicycle.py's):
+    turn the handlebar towards a target angle that grows with the lean and its rate (and, to ride
+    to the goal, with the angle to the goal); it balances for minutes."""
+    theta, theta_dot, omega, omega_dot, _, psi = obs
+    wanted_lean = lean_per_goal_angle * max(-1.0, min(1.0, psi))
+    target = 2 * (omega - wanted_lean) + 0.5 * omega_dot
+    push = 2 * (target - theta) - 0.3 * theta_dot
+    return 3 if push > 0.05 else 4 if push < -0.05 else 1
+
+
 class BicycleEnv(gym.Env):
     """Randløv & Alstrøm's bicycle; see the module docstring for the model, tasks and rewards."""
 

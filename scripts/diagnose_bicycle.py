@@ -5,7 +5,7 @@
 1. **The horizon.** How long an uncontrolled bicycle takes to fall from upright (each action held),
    and gamma ** steps: how much a fall that far ahead weighs in a Q-value at each discount.
 2. **Evaluation, not improvement.** LSTD-Q evaluates a hand-written controller that balances
-   (tests/test_bicycle.py's ``steer_into_the_lean``) on the same batch LSPI learns from
+   (``rlcore.envs.bicycle.steer_into_the_lean``) on the same batch LSPI learns from
    (``experiment=lspi_bicycle``'s 5000 random episodes of at most 20 steps), with the same 20
    features per action. If the greedy policy of that Q-function falls too, no number of policy
    iterations from random data can help: the features (or the data) cannot express the
@@ -22,20 +22,13 @@ import math
 
 import numpy as np
 
-from rlcore.algos.lspi import lstdq
-from rlcore.envs.bicycle import ACTIONS, BicycleEnv
+from rlcore.algos.lspi import lstdq, state_action_features
+from rlcore.envs.bicycle import ACTIONS, BicycleEnv, steer_into_the_lean
 from rlcore.features import BicycleFeatures
 from rlcore.provenance import ROOT, git_commit, provenance
 
 START_SPREAD = (0.2, 1.0, 1.0, 3.0, math.pi)  # experiment=lspi_bicycle's training starts
 EPISODES, EPISODE_STEPS, TEST_STEPS = 5000, 20, 6000
-
-
-def steer_into_the_lean(obs: np.ndarray) -> int:
-    """tests/test_bicycle.py's hand-written controller (balances for minutes)."""
-    theta, theta_dot, omega, omega_dot = obs[:4]
-    push = 2 * (2 * omega + 0.5 * omega_dot - theta) - 0.3 * theta_dot
-    return 3 if push > 0.05 else 4 if push < -0.05 else 1
 
 
 def random_batch(seed: int) -> tuple[np.ndarray, ...]:
@@ -52,13 +45,6 @@ def random_batch(seed: int) -> tuple[np.ndarray, ...]:
                 break
             obs = next_obs
     return tuple(np.array(column) for column in zip(*rows, strict=True))
-
-
-def blocks(features: np.ndarray, actions: np.ndarray) -> np.ndarray:
-    n, size = features.shape
-    out = np.zeros((n, len(ACTIONS), size))
-    out[np.arange(n), actions] = features
-    return out.reshape(n, -1)
 
 
 def steps_upright(policy, seed: int) -> int:
@@ -96,7 +82,9 @@ def main() -> None:
         next_phi[terminated] = 0.0
         controller_actions = np.array([steer_into_the_lean(o) for o in next_obs])
         for gamma in args.gammas:
-            weights = lstdq(blocks(phi, actions), rewards, blocks(next_phi, controller_actions), gamma, 1e-6)
+            phi_sa = state_action_features(phi, actions, len(ACTIONS))
+            next_phi_sa = state_action_features(next_phi, controller_actions, len(ACTIONS))
+            weights = lstdq(phi_sa, rewards, next_phi_sa, gamma, 1e-6)
             q_weights = weights.reshape(len(ACTIONS), -1).T
             evaluation[gamma].append(steps_upright(lambda o, w=q_weights: int((features(o) @ w).argmax()), 1000 + seed))
     controller_steps = [steps_upright(steer_into_the_lean, 1000 + seed) for seed in range(args.seeds)]

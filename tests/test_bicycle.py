@@ -10,22 +10,12 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import rlcore.envs  # noqa: F401 (registers the envs)
-from rlcore.algos.lspi import LSPI, LSPIConfig, lstdq
-from rlcore.envs.bicycle import ACTIONS, FALL_ANGLE, BicycleEnv, L
+from rlcore.algos.lspi import LSPI, LSPIConfig, lstdq, state_action_features
+from rlcore.envs.bicycle import ACTIONS, FALL_ANGLE, BicycleEnv, L, steer_into_the_lean
 from rlcore.errors import ConfigError
 from rlcore.features import BicycleFeatures
 
 from .conftest import read_summary, train
-
-
-def steer_into_the_lean(obs: np.ndarray, lean_per_goal_angle: float = 0.0) -> int:
-    """A hand-written bang-bang controller: turn the handlebar towards a target angle that grows
-    with the lean and its rate (and, to ride to the goal, with the angle to the goal)."""
-    theta, theta_dot, omega, omega_dot, _, psi = obs
-    wanted_lean = lean_per_goal_angle * max(-1.0, min(1.0, psi))
-    target = 2 * (omega - wanted_lean) + 0.5 * omega_dot
-    push = 2 * (target - theta) - 0.3 * theta_dot
-    return 3 if push > 0.05 else 4 if push < -0.05 else 1
 
 
 def ride(env: gym.Env, policy, seed: int, max_steps: int) -> tuple[int, bool, bool]:
@@ -131,9 +121,9 @@ def test_lspi_with_the_bicycle_features_reaches_the_lstdq_fixed_point_of_its_gre
     next_features[terminated] = 0.0
     greedy = (next_features @ learner.weights).argmax(axis=1)
     refit = lstdq(
-        learner.state_action_features(features, actions),
+        state_action_features(features, actions, 5),
         rewards,
-        learner.state_action_features(next_features, greedy),
+        state_action_features(next_features, greedy, 5),
         config.gamma,
         config.ridge,
     )

@@ -61,6 +61,14 @@ def lstdq(features: np.ndarray, rewards: np.ndarray, next_features: np.ndarray, 
     return np.linalg.solve(a_matrix, features.T @ rewards)
 
 
+def state_action_features(state_features: np.ndarray, actions: np.ndarray, n_actions: int) -> np.ndarray:
+    """phi(s, a): the state's features in the block of its action, zeros in the others."""
+    n, size = state_features.shape
+    features = np.zeros((n, n_actions, size))
+    features[np.arange(n), actions] = state_features
+    return features.reshape(n, -1)
+
+
 def features_of(config: LSPIConfig, obs_dim: int) -> RBFFeatures | BicycleFeatures:
     """The state features ``config.basis`` names, for observations of ``obs_dim`` values."""
     if config.basis == "rbf":
@@ -118,11 +126,11 @@ class LSPI(StepLearner):
         )
         state_features, next_state_features = self.features(obs), self.features(next_obs)
         next_state_features[terminated] = 0.0
-        features = self.state_action_features(state_features, actions)
+        features = state_action_features(state_features, actions, self.n_actions)
         weights = np.zeros(self.features.size * self.n_actions)
         for iterations in range(1, config.max_iterations + 1):  # noqa: B007 (reported below)
             next_actions = (next_state_features @ weights.reshape(self.n_actions, -1).T).argmax(axis=1)
-            next_features = self.state_action_features(next_state_features, next_actions)
+            next_features = state_action_features(next_state_features, next_actions, self.n_actions)
             new_weights = lstdq(features, rewards, next_features, config.gamma, config.ridge)
             weight_change = float(np.linalg.norm(new_weights - weights))
             weights = new_weights
@@ -138,13 +146,6 @@ class LSPI(StepLearner):
             "samples": float(len(rewards)),
         }
         return losses
-
-    def state_action_features(self, state_features: np.ndarray, actions: np.ndarray) -> np.ndarray:
-        """phi(s, a): the state's features in the block of its action, zeros in the others."""
-        n, size = state_features.shape
-        features = np.zeros((n, self.n_actions, size))
-        features[np.arange(n), actions] = state_features
-        return features.reshape(n, -1)
 
     def state_dict(self) -> dict:
         return {
