@@ -313,7 +313,10 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
             combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
         for combination in combinations:
             with one_line_errors(combination):
-                combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
+                if combination == first:  # composed above
+                    combination_cfg = cfg
+                else:
+                    combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
                 env, eval_env, _ = build(validate(combination_cfg))
                 env.close()
                 eval_env.close()

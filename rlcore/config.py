@@ -7,6 +7,7 @@ objects, whose ``__post_init__`` checks ranges, and checks the algorithm against
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field, fields
 from typing import Any
@@ -235,8 +236,9 @@ class TrainConfig:
     seeds_per_job: int = 1
 
 
+@functools.cache
 def register_schemas() -> None:
-    """Store every schema under ``schema/<group>/<name>`` for the YAML files to extend."""
+    """Store every schema under ``schema/<group>/<name>`` for the YAML files to extend (once a process)."""
     store = ConfigStore.instance()
     store.store(name="train", node=TrainConfig, group="schema")
     store.store(name="default", node=TrainerConfig, group="schema/trainer")

@@ -5,9 +5,11 @@ processes (``workers=2`` uses both cores of a 2-core machine); ``workers=1`` run
 this process. Each episode carries its own environment seed and exploration seed, so the returns
 do not depend on how episodes are split across workers.
 
-A process that is itself a pool's worker (a job of Hydra's joblib launcher, say) rolls out in
-this process instead, and says so once: its children could not be started there, and its cores
-are the pool's already. The workers exit as soon as their parent dies, even by ``kill -9``.
+The worker processes start only once a population is long enough to be worth sharing, and take
+a share only once they are ready, so a short run never waits for them. A process that is itself
+a pool's worker (a job of Hydra's joblib launcher, say) rolls out in this process instead, and
+says so once: its children could not be started there, and its cores are the pool's already.
+The workers exit as soon as their parent dies, even by ``kill -9``.
 
 Policies are evaluated here in numpy from the flat vector (``PolicyLayout``), so that worker
 processes need neither torch nor a copy of a network: the layout is the one of
@@ -24,7 +26,7 @@ import logging
 import multiprocessing
 import os
 import threading
-from concurrent.futures import ProcessPoolExecutor
+import time
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -34,6 +36,9 @@ import rlcore.envs  # noqa: F401  (registers the rlcore/* environments, also in 
 from rlcore.episode import Episode, run_episode
 
 EXPLORATIONS = ("gaussian", "sde")
+# A population that takes this long in one process starts the workers (they start in about 0.4 s
+# on another core, without holding up this one); below it, a run keeps to this process.
+START_WORKERS_AFTER_S = 0.1
 log = logging.getLogger(__name__)
 
 
@@ -131,15 +136,21 @@ def run_task(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
     return episode
 
 
-_worker_env: gym.Env | None = None
-_worker_layout: PolicyLayout | None = None
-
-
-def _init_worker(env_id: str, env_kwargs: dict, layout: PolicyLayout) -> None:
-    global _worker_env, _worker_layout
+def _serve(connection, env_id: str, env_kwargs: dict, layout: PolicyLayout) -> None:
+    """A worker process: says "ready" once its env is made, then rolls out each list of tasks it
+    receives and sends back the episodes (or the exception that stopped them)."""
     _exit_with_parent()
-    _worker_env = gym.make(env_id, **env_kwargs)
-    _worker_layout = layout
+    env = gym.make(env_id, **env_kwargs)
+    connection.send("ready")
+    while True:
+        try:
+            tasks = connection.recv()
+        except EOFError:  # the parent closed its end
+            return
+        try:
+            connection.send([run_task(env, layout, task) for task in tasks])
+        except Exception as error:  # noqa: BLE001  (the parent re-raises it)
+            connection.send(error)
 
 
 def _exit_with_parent() -> None:
@@ -148,44 +159,106 @@ def _exit_with_parent() -> None:
     threading.Thread(target=lambda: (parent.join(), os._exit(0)), daemon=True).start()
 
 
-def _run_chunk(tasks: list[RolloutTask]) -> list[Episode]:
-    return [run_task(_worker_env, _worker_layout, task) for task in tasks]
+class _Worker:
+    """One rollout process, started with ``spawn``: it imports only this module and the envs."""
+
+    def __init__(self, env_id: str, env_kwargs: dict, layout: PolicyLayout):
+        context = multiprocessing.get_context("spawn")
+        self.connection, child_end = context.Pipe()
+        self.process = context.Process(target=_serve, args=(child_end, env_id, env_kwargs, layout), daemon=True)
+        self.process.start()
+        child_end.close()
+        self.ready = False
+
+    def poll_ready(self, timeout: float = 0.0) -> bool:
+        """Whether the worker has made its env, waiting at most ``timeout`` seconds."""
+        if not self.ready and self.connection.poll(timeout):
+            self.ready = self._receive() == "ready"
+        return self.ready
+
+    def _receive(self):
+        try:
+            message = self.connection.recv()
+        except EOFError:
+            self.process.join(timeout=1.0)
+            raise RuntimeError(f"a rollout worker ended (exit code {self.process.exitcode})") from None
+        if isinstance(message, Exception):
+            raise message
+        return message
+
+    def submit(self, tasks: list[RolloutTask]) -> None:
+        self.connection.send(tasks)
+
+    def result(self) -> list[Episode]:
+        return self._receive()
+
+    def close(self) -> None:
+        self.connection.close()
+        self.process.terminate()
+        self.process.join()
 
 
 class Rollouts:
-    """Rolls out populations of policies on ``workers`` processes: this one and ``workers - 1`` others."""
+    """Rolls out populations of policies on ``workers`` processes: this one and ``workers - 1`` others.
 
-    def __init__(self, env_id: str, env_kwargs: dict, layout: PolicyLayout, workers: int = 1):
-        self.layout = layout
+    The other processes start only once a population has taken ``start_workers_after_s`` seconds
+    in this one, and each takes a share of a population only once it is ready: a short run never
+    waits for a worker, and never pays for one.
+    """
+
+    def __init__(
+        self,
+        env_id: str,
+        env_kwargs: dict,
+        layout: PolicyLayout,
+        workers: int = 1,
+        start_workers_after_s: float = START_WORKERS_AFTER_S,
+    ):
+        self.env_id, self.env_kwargs, self.layout = env_id, env_kwargs, layout
         self.workers = workers
-        self._pool = None
+        self.start_workers_after_s = start_workers_after_s
+        self._started: list[_Worker] = []
         self._env = gym.make(env_id, **env_kwargs)
         if workers > 1 and multiprocessing.parent_process() is not None:
             log.info(f"rollouts run in this process: it is a pool's worker itself (rollout_workers={workers} unused)")
             self.workers = 1
-        if self.workers > 1:
-            self._pool = ProcessPoolExecutor(
-                max_workers=workers - 1,
-                mp_context=multiprocessing.get_context("spawn"),
-                initializer=_init_worker,
-                initargs=(env_id, env_kwargs, layout),
-            )
+
+    @property
+    def started_workers(self) -> int:
+        """How many worker processes have been started so far."""
+        return len(self._started)
+
+    def start_workers(self, wait: bool = False) -> None:
+        """Start the ``workers - 1`` other processes (if not yet); ``wait`` until they are ready."""
+        if not self._started:
+            self._started = [_Worker(self.env_id, self.env_kwargs, self.layout) for _ in range(self.workers - 1)]
+        if wait:
+            for worker in self._started:
+                worker.poll_ready(timeout=None)
 
     def run(self, tasks: list[RolloutTask]) -> list[Episode]:
         """Episodes in the order of ``tasks``."""
-        if self._pool is None:
-            return [run_task(self._env, self.layout, task) for task in tasks]
-        # Interleaved chunks balance long and short episodes; this process rolls out the first.
-        chunks = [tasks[i :: self.workers] for i in range(self.workers)]
-        futures = [self._pool.submit(_run_chunk, chunk) for chunk in chunks[1:]]
+        ready = [worker for worker in self._started if worker.poll_ready()]
+        if not ready:
+            start = time.perf_counter()
+            episodes = [run_task(self._env, self.layout, task) for task in tasks]
+            if self.workers > 1 and time.perf_counter() - start >= self.start_workers_after_s:
+                self.start_workers()
+            return episodes
+        # Interleaved shares balance long and short episodes; this process rolls out the first.
+        shares = len(ready) + 1
+        chunks = [tasks[i::shares] for i in range(shares)]
+        for worker, chunk in zip(ready, chunks[1:], strict=True):
+            worker.submit(chunk)
         results = [[run_task(self._env, self.layout, task) for task in chunks[0]]]
-        results += [future.result() for future in futures]
+        results += [worker.result() for worker in ready]
         episodes: list[Episode] = [None] * len(tasks)  # type: ignore[list-item]
         for i, chunk in enumerate(results):
-            episodes[i :: self.workers] = chunk
+            episodes[i::shares] = chunk
         return episodes
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown()
+        for worker in self._started:
+            worker.close()
+        self._started = []
         self._env.close()

@@ -41,7 +41,7 @@ def main() -> None:
     env_kwargs = {"task": args.task}
     sequential = Rollouts("rlcore/CartPole-v0", env_kwargs, layout, workers=1)
     batched = Rollouts("rlcore/CartPole-v0", env_kwargs, layout, workers=args.workers)
-    batched.run(tasks[: args.workers])  # start the worker processes before timing
+    batched.start_workers(wait=True)  # worker start-up is not timed here (scripts/bench_startup.py times it)
     times = {"sequential": [], "batched": []}
     for _ in range(args.rounds):
         seconds, sequential_returns, steps = timed_run(sequential, tasks)

@@ -52,6 +52,7 @@ def test_batched_and_sequential_rollouts_give_identical_episodes(workers):
     tasks = [RolloutTask(theta=t.theta, exploration=t.exploration, record=True, env_seed=t.env_seed) for t in tasks]
     sequential = Rollouts("rlcore/CartPole-v0", {}, layout, workers=1)
     batched = Rollouts("rlcore/CartPole-v0", {}, layout, workers=workers)
+    batched.start_workers(wait=True)
     try:
         first, second = sequential.run(tasks), batched.run(tasks)
     finally:
@@ -63,6 +64,24 @@ def test_batched_and_sequential_rollouts_give_identical_episodes(workers):
         np.testing.assert_array_equal(a.actions, b.actions)
     # exploration noise changes the actions
     assert not np.allclose(first[5].actions, 0) and not np.allclose(first[6].actions, 0)
+
+
+def test_workers_start_only_after_a_long_population_and_never_hold_one_up():
+    layout = PolicyLayout(obs_dim=4, action_dim=1)
+    tasks = [RolloutTask(theta=np.zeros(5), env_seed=k) for k in range(4)]
+    patient = Rollouts("rlcore/CartPole-v0", {}, layout, workers=2, start_workers_after_s=60.0)
+    eager = Rollouts("rlcore/CartPole-v0", {}, layout, workers=2, start_workers_after_s=0.0)
+    try:
+        expected = [e.episode_return for e in patient.run(tasks)]
+        assert patient.started_workers == 0  # a short population: no worker
+        # the first population starts the worker and rolls out here, without waiting for it
+        assert [e.episode_return for e in eager.run(tasks)] == expected
+        assert eager.started_workers == 1
+        eager.start_workers(wait=True)
+        assert [e.episode_return for e in eager.run(tasks)] == expected
+    finally:
+        patient.close()
+        eager.close()
 
 
 @pytest.mark.parametrize(

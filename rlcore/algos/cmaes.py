@@ -11,6 +11,7 @@ The greedy policy is the distribution mean m.
 
 from __future__ import annotations
 
+import sys
 import warnings
 from dataclasses import dataclass
 
@@ -23,9 +24,24 @@ from rlcore.episode import Episode
 from rlcore.errors import require
 from rlcore.rollout import RolloutTask
 
-with warnings.catch_warnings():  # cma warns on import when matplotlib (its optional plotting) is missing
-    warnings.filterwarnings("ignore", message="Could not import matplotlib")
-    import cma
+
+def _import_cma():
+    """``cma`` without its optional plotting (matplotlib) and its surrogate models' Kendall
+    tau (scipy.stats, which it replaces by its own): an ES run uses neither, and they take 2 s to
+    import. A module set to None in ``sys.modules`` is one Python does not import."""
+    skipped = [name for name in ("matplotlib", "scipy.stats") if name not in sys.modules]
+    sys.modules.update(dict.fromkeys(skipped))
+    try:
+        with warnings.catch_warnings():  # cma warns on import when matplotlib is missing
+            warnings.filterwarnings("ignore", message="Could not import matplotlib")
+            import cma
+    finally:
+        for name in skipped:
+            del sys.modules[name]
+    return cma
+
+
+cma = _import_cma()
 
 
 @dataclass
