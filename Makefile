@@ -7,6 +7,8 @@ TORCH_VERSION ?= 2.13.0
 # The Optuna sweeper declares optuna<3 but runs with today's optuna: installed without its dependencies.
 OPTUNA_SWEEPER_VERSION ?= 1.3.0
 STAMP := $(VENV)/.installed
+# The test suite runs on this many processes (pytest-xdist; 0: all in one process).
+TEST_PROCESSES ?= 2
 
 .PHONY: setup train test lint bench peers bocsi-csato clean
 
@@ -24,7 +26,7 @@ train: $(STAMP)
 
 test: $(STAMP)
 	$(PYTHON) -m ruff check .
-	$(PYTHON) -m pytest -q $(PYTEST_ARGS)
+	$(PYTHON) -m pytest -q -n $(TEST_PROCESSES) $(PYTEST_ARGS)
 
 lint: $(STAMP)
 	$(PYTHON) -m ruff check .

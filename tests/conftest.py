@@ -65,6 +65,12 @@ def evaluate(*argv: str) -> dict:
     return json.loads((args.run_dir / "evaluation" / "evaluation.json").read_text())
 
 
+def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    """The slow tests first: spread over several processes (``pytest -n 2``), they then do not end
+    the run alone on one of them."""
+    items.sort(key=lambda item: item.get_closest_marker("slow") is None)
+
+
 @pytest.fixture
 def run_dir(tmp_path: Path) -> Path:
     return tmp_path / "run"

@@ -24,6 +24,7 @@ SB3_TAGS = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "overrides,budget,loss_tags",
     [
@@ -61,6 +62,7 @@ def eval_rows(run_dir) -> list[tuple[int, float]]:
     return [(int(r["episodes"]), float(r["value"])) for r in rows]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "overrides",
     [["experiment=qlearning_cartpole", "trainer.max_episodes=300"], ["algo=cmaes", "trainer.rollout_workers=1"]],
@@ -79,6 +81,7 @@ def test_evaluations_that_stop_at_failure_solve_at_the_same_episode(tmp_path, ov
     assert any(s != f for s, f in zip(lengths_short, lengths, strict=True))  # others stopped early
 
 
+@pytest.mark.slow
 def test_a_success_threshold_solves_at_the_first_evaluation_that_reaches_it(tmp_path):
     overrides = ["algo=cmaes", "trainer.rollout_workers=1", "seed=2"]  # 1 of 5 starts balanced an iteration early
     train(tmp_path / "all", *overrides)

@@ -17,8 +17,16 @@ from rlcore.cli import run_job
 
 from .conftest import ROOT, compose_train, read_summary, train, train_command
 
-# NFQ is the quickest learner; 8 updates of 5 episodes, never stopping early.
-SHORT_RUN = ["experiment=nfq_cartpole", "trainer.max_episodes=40", "trainer.stop_when_solved=false", "seed=7"]
+# NFQ (networks, a transition buffer, Rprop state to resume) with small fits: 2 fitted-Q iterations of at
+# most 20 epochs per update; 8 updates of 5 episodes, never stopping early.
+SHORT_RUN = [
+    "experiment=nfq_cartpole",
+    "algo.q_iterations=2",
+    "algo.max_epochs=20",
+    "trainer.max_episodes=40",
+    "trainer.stop_when_solved=false",
+    "seed=7",
+]
 RESULT_KEYS = ["episodes_to_solve", "total_episodes", "total_steps", "iterations", "final_eval_return"]
 
 
@@ -75,6 +83,7 @@ def test_same_seed_gives_identical_results(uninterrupted, tmp_path):
     assert scalars(uninterrupted)["eval/mean_reward"] == scalars(again)["eval/mean_reward"]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill-9", "ctrl-c"])
 def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path, sig):
     run_dir = tmp_path / "killed"
@@ -150,6 +159,7 @@ def test_ctrl_c_says_how_to_resume(tmp_path):
     assert (run_dir / "checkpoint.pt").exists()
 
 
+@pytest.mark.slow
 def test_resuming_with_other_settings_is_refused(tmp_path):
     run_dir = tmp_path / "run"
     interrupt_after(run_dir, 1, signal.SIGKILL)
@@ -165,6 +175,7 @@ def test_resuming_with_other_settings_is_refused(tmp_path):
     assert train(run_dir, *longer).returncode == 0
 
 
+@pytest.mark.slow
 def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
     """A checkpoint written before ``env.train_start_spread`` existed lacks it in its identity."""
     run_dir = tmp_path / "run"
@@ -183,6 +194,7 @@ def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
     assert read_summary(run_dir)["total_episodes"] == 40
 
 
+@pytest.mark.slow
 def test_killed_hierarchical_run_resumes_with_the_same_results(tmp_path):
     """The stand-up learner keeps two levels of tables, critics and actors: all of them resume."""
     overrides = [

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 import optuna
+import pytest
 import yaml
 from PIL import Image
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
@@ -43,6 +44,7 @@ def assert_real_png(path: Path) -> None:
     assert len(np.unique(image.reshape(-1, 3), axis=0)) > 20  # lines, bands, text: not a blank canvas
 
 
+@pytest.mark.slow
 def test_joblib_multirun_then_aggregate_plot_and_skip_finished(tmp_path):
     sweep = tmp_path / "sweep"
     train_multirun(sweep, "-m", "algo=cmaes,fd", "seed=0,1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *TINY)
@@ -84,6 +86,7 @@ def test_joblib_multirun_then_aggregate_plot_and_skip_finished(tmp_path):
     assert stamps == {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
 
 
+@pytest.mark.slow
 def test_submitit_local_multirun(tmp_path):
     sweep = tmp_path / "sweep"
     train_multirun(sweep, "-m", "algo=cmaes,fd", "seed=0,1", "hydra/launcher=submitit_local", *TINY)
@@ -92,6 +95,7 @@ def test_submitit_local_multirun(tmp_path):
     assert (sweep / ".submitit").is_dir()
 
 
+@pytest.mark.slow
 def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
     sweep = tmp_path / "sweep"
     overrides = ["-m", "hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]

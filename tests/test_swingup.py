@@ -1,7 +1,8 @@
-"""The swing-up presets learn to swing the pole up (NFQ: and balance it), and the fit's cost stays bounded.
+"""The swing-up presets learn to swing the pole up, and the fit's cost stays bounded.
 
-The learning runs could fail: the trainer's success test asks for 5 of 5 greedy episodes that end
-with the pole upright (within 12 degrees) for their last 2 s, from a hanging start.
+The learning runs could fail: their greedy evaluations must earn more than an untrained policy
+can, within a short budget. The benchmarks (scripts/bench_learning.py) measure the solve: 5 of 5
+greedy episodes that end with the pole upright for their last 2 s, from a hanging start.
 """
 
 from __future__ import annotations
@@ -9,6 +10,7 @@ from __future__ import annotations
 import csv
 
 import numpy as np
+import pytest
 import torch
 
 from rlcore.buffer import TransitionBuffer
@@ -17,27 +19,31 @@ from rlcore.networks import Standardizer
 from .conftest import read_summary, train
 
 
-def test_nfq_preset_swings_the_pole_up_and_balances_it(run_dir):
-    train(run_dir, "experiment=nfq_swingup", "seed=0", "trainer.max_episodes=60")
-    summary = read_summary(run_dir)
-    assert summary["task"] == "swingup"
-    assert summary["episodes_to_solve"] is not None, f"the pole did not come up within 60 episodes: {summary}"
-    assert summary["final_eval_return"] > 500  # a hanging or spinning pole earns at most about 300
-
-
-def test_nfqca_preset_learns_to_bring_the_pole_up(run_dir):
-    """Within 60 episodes a greedy evaluation earns more than a hanging or spinning pole can (about
-    300: the pole comes up and stays up for a while); untrained, it earns about 0-140.
-
-    Whether seed 0 also solves the task within 60 episodes depends on the CPU (torch's kernels
-    round differently, and the learning amplifies it): on a Xeon it does, on an EPYC the greedy
-    return reaches 388 by episode 50. The benchmark (10/10 seeds solved) measures the solve.
-    """
-    train(run_dir, "experiment=nfqca_swingup", "seed=0", "trainer.max_episodes=60")
-    with (run_dir / "metrics.csv").open() as rows:
-        evaluations = [float(row["value"]) for row in csv.DictReader(rows) if row["tag"] == "eval/mean_reward"]
+@pytest.mark.slow
+def test_nfq_preset_learns_to_bring_the_pole_up(run_dir):
+    """Within 15 episodes a greedy evaluation earns more than a hanging or spinning pole can (about
+    300): the pole comes up and stays up for a while. Seed 0 earns 441 at episode 15 and solves the
+    task at episode 40; the benchmark (experiment=nfq_swingup, 10 seeds) measures the solve."""
+    train(run_dir, "experiment=nfq_swingup", "seed=0", "trainer.max_episodes=15")
     assert read_summary(run_dir)["task"] == "swingup"
-    assert max(evaluations) > 300, f"greedy returns: {evaluations}"
+    evaluations = greedy_returns(run_dir)
+    assert max(evaluations) > 350, f"greedy returns: {evaluations}"
+
+
+@pytest.mark.slow
+def test_nfqca_preset_learns_to_swing_the_pole(run_dir):
+    """Within 25 episodes the greedy actor pumps energy into the swing: it earns more than 200, where
+    an untrained one earns 0-140. Seed 0 earns 222 at episode 25 and brings the pole up (above 300)
+    from episode 40; the benchmark (experiment=nfqca_swingup, 10 seeds) measures the solve."""
+    train(run_dir, "experiment=nfqca_swingup", "seed=0", "trainer.max_episodes=25")
+    assert read_summary(run_dir)["task"] == "swingup"
+    evaluations = greedy_returns(run_dir)
+    assert max(evaluations) > 200, f"greedy returns: {evaluations}"
+
+
+def greedy_returns(run_dir) -> list[float]:
+    with (run_dir / "metrics.csv").open() as rows:
+        return [float(row["value"]) for row in csv.DictReader(rows) if row["tag"] == "eval/mean_reward"]
 
 
 def test_a_capped_fit_samples_that_many_transitions_reproducibly():
