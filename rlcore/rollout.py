@@ -5,8 +5,8 @@ processes (``workers=2`` uses both cores of a 2-core machine); ``workers=1`` run
 this process. Each episode carries its own environment seed and exploration seed, so the returns
 do not depend on how episodes are split across workers.
 
-The worker processes start only once a population is long enough to be worth sharing, and take
-a share only once they are ready, so a short run never waits for them. A process that is itself
+The worker processes start only once the rollouts have taken long enough to be worth sharing,
+and take a share only once they are ready, so a short run never waits for them. A process that is itself
 a pool's worker (a job of Hydra's joblib launcher, say) rolls out in this process instead, and
 says so once: its children could not be started there, and its cores are the pool's already.
 The workers exit as soon as their parent dies, even by ``kill -9``.
@@ -36,9 +36,10 @@ import rlcore.envs  # noqa: F401  (registers the rlcore/* environments, also in 
 from rlcore.episode import Episode, run_episode
 
 EXPLORATIONS = ("gaussian", "sde")
-# A population that takes this long in one process starts the workers (they start in about 0.4 s
-# on another core, without holding up this one); below it, a run keeps to this process.
-START_WORKERS_AFTER_S = 0.1
+# Once this process has spent this long rolling out, the workers start (each in about 0.5 s of CPU
+# on another core, without holding up this one): a run whose rollouts take less would not win that
+# back (a CMA-ES balance run takes about 2 s), and keeps to this process.
+START_WORKERS_AFTER_S = 3.0
 log = logging.getLogger(__name__)
 
 
@@ -201,8 +202,8 @@ class _Worker:
 class Rollouts:
     """Rolls out populations of policies on ``workers`` processes: this one and ``workers - 1`` others.
 
-    The other processes start only once a population has taken ``start_workers_after_s`` seconds
-    in this one, and each takes a share of a population only once it is ready: a short run never
+    The other processes start only once this one has spent ``start_workers_after_s`` seconds
+    rolling out, and each takes a share of a population only once it is ready: a short run never
     waits for a worker, and never pays for one.
     """
 
@@ -218,6 +219,7 @@ class Rollouts:
         self.workers = workers
         self.start_workers_after_s = start_workers_after_s
         self._started: list[_Worker] = []
+        self._seconds_alone = 0.0  # rolling out in this process before the workers were ready
         self._env = gym.make(env_id, **env_kwargs)
         if workers > 1 and multiprocessing.parent_process() is not None:
             log.info(f"rollouts run in this process: it is a pool's worker itself (rollout_workers={workers} unused)")
@@ -242,7 +244,8 @@ class Rollouts:
         if not ready:
             start = time.perf_counter()
             episodes = [run_task(self._env, self.layout, task) for task in tasks]
-            if self.workers > 1 and time.perf_counter() - start >= self.start_workers_after_s:
+            self._seconds_alone += time.perf_counter() - start
+            if self.workers > 1 and self._seconds_alone >= self.start_workers_after_s:
                 self.start_workers()
             return episodes
         # Interleaved shares balance long and short episodes; this process rolls out the first.

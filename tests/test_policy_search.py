@@ -66,14 +66,14 @@ def test_batched_and_sequential_rollouts_give_identical_episodes(workers):
     assert not np.allclose(first[5].actions, 0) and not np.allclose(first[6].actions, 0)
 
 
-def test_workers_start_only_after_a_long_population_and_never_hold_one_up():
+def test_workers_start_only_after_enough_rollout_time_and_never_hold_one_up():
     layout = PolicyLayout(obs_dim=4, action_dim=1)
     tasks = [RolloutTask(theta=np.zeros(5), env_seed=k) for k in range(4)]
     patient = Rollouts("rlcore/CartPole-v0", {}, layout, workers=2, start_workers_after_s=60.0)
     eager = Rollouts("rlcore/CartPole-v0", {}, layout, workers=2, start_workers_after_s=0.0)
     try:
         expected = [e.episode_return for e in patient.run(tasks)]
-        assert patient.started_workers == 0  # a short population: no worker
+        assert patient.started_workers == 0  # rollouts shorter than 60 s: no worker
         # the first population starts the worker and rolls out here, without waiting for it
         assert [e.episode_return for e in eager.run(tasks)] == expected
         assert eager.started_workers == 1
