@@ -6,10 +6,10 @@ this process. Each episode carries its own environment seed and exploration seed
 do not depend on how episodes are split across workers.
 
 The worker processes start only once the rollouts have taken long enough to be worth sharing,
-and take a share only once they are ready, so a short run never waits for them. A process that is itself
-a pool's worker (a job of Hydra's joblib launcher, say) rolls out in this process instead, and
-says so once: its children could not be started there, and its cores are the pool's already.
-The workers exit as soon as their parent dies, even by ``kill -9``.
+and take a share only once they are ready, so a short run never waits for them. A process that
+is itself a pool's worker (a job of Hydra's joblib launcher, say) rolls out in this process
+instead, and says so once: its children could not be started there, and its cores are the
+pool's already. The workers exit as soon as their parent dies, even by ``kill -9``.
 
 Policies are evaluated here in numpy from the flat vector (``PolicyLayout``), so that worker
 processes need neither torch nor a copy of a network: the layout is the one of
@@ -150,7 +150,7 @@ def _serve(connection, env_id: str, env_kwargs: dict, layout: PolicyLayout) -> N
             return
         try:
             connection.send([run_task(env, layout, task) for task in tasks])
-        except Exception as error:  # noqa: BLE001  (the parent re-raises it)
+        except Exception as error:  # the parent re-raises it
             connection.send(error)
 
 
@@ -161,7 +161,8 @@ def _exit_with_parent() -> None:
 
 
 class _Worker:
-    """One rollout process, started with ``spawn``: it imports only this module and the envs."""
+    """One rollout process, started with ``spawn``: it imports this module, the envs and the main
+    script (``train.py`` and ``rlcore.__main__`` import nothing more at the top)."""
 
     def __init__(self, env_id: str, env_kwargs: dict, layout: PolicyLayout):
         context = multiprocessing.get_context("spawn")
