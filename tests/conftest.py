@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import functools
 import importlib.util
 import json
@@ -46,6 +47,12 @@ def compose_train(*overrides: str):
 
 def read_summary(run_dir: Path) -> dict:
     return json.loads((run_dir / "summary.json").read_text())
+
+
+def logged(run_dir: Path, tag: str) -> list[float]:
+    """The values of one metric in the run's ``metrics.csv``, in the order they were logged."""
+    with open(run_dir / "metrics.csv", newline="") as f:
+        return [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == tag]
 
 
 @functools.cache

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import csv
-
 import gymnasium as gym
 import numpy as np
 import pytest
@@ -14,7 +12,7 @@ from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 from rlcore.envs.standup_swing import SWING
 from rlcore.provenance import ROOT
 
-from .conftest import evaluate, read_summary, train
+from .conftest import evaluate, logged, read_summary, train
 
 
 def make_learner(**overrides) -> Hierarchical:
@@ -138,9 +136,7 @@ def test_a_demonstration_bootstraps_the_swing(tmp_path):
     ):
         run_dir = tmp_path / experiment
         train(run_dir, f"experiment={experiment}", *overrides, "trainer.max_episodes=20", "seed=0")
-        with open(run_dir / "metrics.csv") as f:
-            rates = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/success_rate"]
-        best_success_rate[experiment] = max(rates)
+        best_success_rate[experiment] = max(logged(run_dir, "eval/success_rate"))
     assert best_success_rate["hierarchical_standup"] == 0.0
     assert best_success_rate["hierarchical_standup_demo"] == 1.0
 
@@ -163,7 +159,6 @@ def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
     greedy return above 120 needs the robot risen for much of the episode. It does not yet stand
     for the required 3 s on all 5 evaluation starts within this budget (see the benchmark)."""
     train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=250", "seed=0")
-    with open(run_dir / "metrics.csv") as f:
-        evals = [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == "eval/mean_reward"]
+    evals = logged(run_dir, "eval/mean_reward")
     assert evals[0] < 20  # falls within about 50 steps
     assert max(evals) > 120

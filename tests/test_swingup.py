@@ -7,8 +7,6 @@ greedy episodes that end with the pole upright for their last 2 s, from a hangin
 
 from __future__ import annotations
 
-import csv
-
 import numpy as np
 import pytest
 import torch
@@ -16,7 +14,7 @@ import torch
 from rlcore.buffer import TransitionBuffer
 from rlcore.networks import Standardizer
 
-from .conftest import read_summary, train
+from .conftest import logged, read_summary, train
 
 
 @pytest.mark.slow
@@ -26,7 +24,7 @@ def test_nfq_preset_learns_to_bring_the_pole_up(run_dir):
     task at episode 40; the benchmark (experiment=nfq_swingup, 10 seeds) measures the solve."""
     train(run_dir, "experiment=nfq_swingup", "seed=0", "trainer.max_episodes=15")
     assert read_summary(run_dir)["task"] == "swingup"
-    evaluations = greedy_returns(run_dir)
+    evaluations = logged(run_dir, "eval/mean_reward")
     assert max(evaluations) > 350, f"greedy returns: {evaluations}"
 
 
@@ -37,13 +35,8 @@ def test_nfqca_preset_learns_to_swing_the_pole(run_dir):
     from episode 40; the benchmark (experiment=nfqca_swingup, 10 seeds) measures the solve."""
     train(run_dir, "experiment=nfqca_swingup", "seed=0", "trainer.max_episodes=25")
     assert read_summary(run_dir)["task"] == "swingup"
-    evaluations = greedy_returns(run_dir)
+    evaluations = logged(run_dir, "eval/mean_reward")
     assert max(evaluations) > 200, f"greedy returns: {evaluations}"
-
-
-def greedy_returns(run_dir) -> list[float]:
-    with (run_dir / "metrics.csv").open() as rows:
-        return [float(row["value"]) for row in csv.DictReader(rows) if row["tag"] == "eval/mean_reward"]
 
 
 def test_a_capped_fit_samples_that_many_transitions_reproducibly():

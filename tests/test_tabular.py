@@ -2,22 +2,16 @@
 
 from __future__ import annotations
 
-import csv
-import json
-
 import gymnasium as gym
 import numpy as np
 import pytest
-from hydra import compose, initialize_config_dir
 
 from rlcore.algos.mc import MonteCarlo, MonteCarloConfig
-from rlcore.cli import CONFIG_DIR
-from rlcore.config import register_schemas
 from rlcore.discretizer import StateDiscretizer
 from rlcore.errors import ConfigError
 from rlcore.run import run
 
-register_schemas()
+from .conftest import compose_train, logged, read_summary
 
 
 def test_discretizer_numbers_the_boxes_row_major_and_clips_outside_the_range():
@@ -34,15 +28,8 @@ def test_a_dimension_with_one_bin_is_ignored():
 
 
 def train_in_process(run_dir, overrides: list[str]) -> dict:
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-        cfg = compose("train", overrides=["trainer.progress=false", *overrides])
-    run(cfg, run_dir)
-    return json.loads((run_dir / "summary.json").read_text())
-
-
-def logged(run_dir, tag: str) -> list[float]:
-    with open(run_dir / "metrics.csv", newline="") as f:
-        return [float(row["value"]) for row in csv.DictReader(f) if row["tag"] == tag]
+    run(compose_train("trainer.progress=false", *overrides), run_dir)
+    return read_summary(run_dir)
 
 
 @pytest.mark.parametrize("algo,budget", [("qlearning", 300), ("sarsa", 300), ("mc", 500)])
