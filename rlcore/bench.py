@@ -8,10 +8,12 @@ from its checkpoint; a run of other code starts afresh.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 from rlcore.provenance import ROOT, median_iqr
@@ -52,3 +54,19 @@ def solve_statistics(summaries: list[dict]) -> dict:
         "wall_time_s_median": wall_median,
         "wall_time_s_iqr": [wall_q25, wall_q75],
     }
+
+
+@contextlib.contextmanager
+def checkout(commit: str):
+    """A temporary ``git worktree`` of ``commit``, for a benchmark to run that commit's ``train.py``
+    beside this tree's. ``rlcore.envs`` and ``rlcore.configs`` resolve inside it (links to its own
+    ``envs/`` and ``configs/``), not to the installed tree's."""
+    with tempfile.TemporaryDirectory() as parent:
+        path = Path(parent) / "tree"
+        subprocess.run(["git", "worktree", "add", "-q", "--detach", str(path), commit], cwd=ROOT, check=True)
+        try:
+            (path / "rlcore" / "envs").symlink_to("../envs")
+            (path / "rlcore" / "configs").symlink_to("../configs")
+            yield path
+        finally:
+            subprocess.run(["git", "worktree", "remove", "--force", str(path)], cwd=ROOT, check=True)

@@ -4,21 +4,24 @@
 
 Each benchmark's overrides (its ``.json``) run again for the given seeds, through this tree's
 ``train.py``. With ``--base``, the same seeds also run at that commit (a ``git worktree`` beside
-this one, sharing the installed dependencies), side by side; without it, they are compared with
-the benchmark's stored runs. A seed agrees when ``episodes_to_solve``, ``total_episodes``,
-``total_steps`` and ``final_eval_return`` are all equal. Results go to
-``benchmarks/recheck.{json,md}`` with the commit and machine; the exit status is 1 if any seed differs.
+this one, sharing the installed dependencies, with that commit's own envs and configs), side by
+side; without it, they are compared with the benchmark's stored runs. A seed agrees when
+``episodes_to_solve``, ``total_episodes``, ``total_steps`` and ``final_eval_return`` are all equal.
+Results go to ``benchmarks/recheck.{json,md}`` with the commit and machine; the exit status is 1 if
+any seed differs.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+from rlcore.bench import checkout
 from rlcore.provenance import ROOT, git_commit, provenance
 
 COMPARED = ("episodes_to_solve", "total_episodes", "total_steps", "final_eval_return")
@@ -41,30 +44,23 @@ def main() -> None:
     parser.add_argument("--out", default="recheck", help="results name in benchmarks/")
     args = parser.parse_args()
 
-    with tempfile.TemporaryDirectory() as scratch:
-        scratch = Path(scratch)
-        base_tree = None
-        if args.base:
-            base_tree = scratch / "base"
-            subprocess.run(["git", "worktree", "add", "--detach", str(base_tree), args.base], cwd=ROOT, check=True)
-        try:
-            rows = []
-            for path in args.benchmarks:
-                stored = json.loads(path.read_text())
-                by_seed = {run["seed"]: run for run in stored["runs"]}
-                seeds = args.seeds or [stored["first_seed"], stored["first_seed"] + 1]
-                for seed in seeds:
-                    now = run_seed(ROOT, stored["overrides"], seed, scratch / path.stem / f"now{seed}")
-                    if base_tree is not None:
-                        before = run_seed(base_tree, stored["overrides"], seed, scratch / path.stem / f"base{seed}")
-                    else:
-                        before = by_seed[seed]
-                    same = all(now[key] == before[key] for key in COMPARED)
-                    rows.append({"benchmark": path.stem, "seed": seed, "same": same, "now": now, "before": before})
-                    print(f"{path.stem} seed {seed}: {'same' if same else 'DIFFERENT'}", flush=True)
-        finally:
-            if base_tree is not None:
-                subprocess.run(["git", "worktree", "remove", "--force", str(base_tree)], cwd=ROOT, check=True)
+    with contextlib.ExitStack() as stack:
+        scratch = Path(stack.enter_context(tempfile.TemporaryDirectory()))
+        base_tree = stack.enter_context(checkout(args.base)) if args.base else None
+        rows = []
+        for path in args.benchmarks:
+            stored = json.loads(path.read_text())
+            by_seed = {run["seed"]: run for run in stored["runs"]}
+            seeds = args.seeds or [stored["first_seed"], stored["first_seed"] + 1]
+            for seed in seeds:
+                now = run_seed(ROOT, stored["overrides"], seed, scratch / path.stem / f"now{seed}")
+                if base_tree is not None:
+                    before = run_seed(base_tree, stored["overrides"], seed, scratch / path.stem / f"base{seed}")
+                else:
+                    before = by_seed[seed]
+                same = all(now[key] == before[key] for key in COMPARED)
+                rows.append({"benchmark": path.stem, "seed": seed, "same": same, "now": now, "before": before})
+                print(f"{path.stem} seed {seed}: {'same' if same else 'DIFFERENT'}", flush=True)
 
     against = f"commit {args.base} run side by side" if args.base else "the stored runs"
     result = {**provenance(), "against": against, "compared": list(COMPARED), "rows": rows}

@@ -28,6 +28,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from rlcore.bench import checkout
 from rlcore.provenance import ROOT, provenance
 
 TINY_RUN = ["algo=cmaes", "trainer.max_episodes=8", "trainer.progress=false"]
@@ -51,20 +52,6 @@ def timed(command: list[str], tree: Path) -> float:
     return time.perf_counter() - start
 
 
-@contextlib.contextmanager
-def worktree(commit: str):
-    """A temporary checkout of ``commit``; rlcore.envs and rlcore.configs resolve in it as installed."""
-    with tempfile.TemporaryDirectory() as parent:
-        path = Path(parent) / "tree"
-        subprocess.run(["git", "worktree", "add", "-q", "--detach", str(path), commit], cwd=ROOT, check=True)
-        try:
-            (path / "rlcore" / "envs").symlink_to("../envs")
-            (path / "rlcore" / "configs").symlink_to("../configs")
-            yield path
-        finally:
-            subprocess.run(["git", "worktree", "remove", "--force", str(path)], cwd=ROOT, check=True)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=5)
@@ -74,7 +61,7 @@ def main() -> None:
     with contextlib.ExitStack() as stack:
         trees = {"this tree": ROOT}
         if args.baseline:
-            trees[f"baseline {args.baseline}"] = stack.enter_context(worktree(args.baseline))
+            trees[f"baseline {args.baseline}"] = stack.enter_context(checkout(args.baseline))
         run_dir = Path(stack.enter_context(tempfile.TemporaryDirectory()))
         times = {label: {} for label in trees}
         for round_index in range(args.rounds):
