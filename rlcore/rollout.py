@@ -172,8 +172,8 @@ class _Worker:
         child_end.close()
         self.ready = False
 
-    def poll_ready(self, timeout: float = 0.0) -> bool:
-        """Whether the worker has made its env, waiting at most ``timeout`` seconds."""
+    def poll_ready(self, timeout: float | None = 0.0) -> bool:
+        """Whether the worker has made its env, waiting at most ``timeout`` seconds (None: until it has)."""
         if not self.ready and self.connection.poll(timeout):
             self.ready = self._receive() == "ready"
         return self.ready
