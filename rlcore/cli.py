@@ -222,8 +222,8 @@ MAX_NAME_BYTES = 255  # the longest file name Linux file systems take
 
 def check_output_dir(cfg: DictConfig, multirun: bool) -> None:
     """The run dir (or a sweep's dir) resolves and can be created: no component is a file or too
-    long a name, and its first existing folder takes a new folder (tried with a temporary one,
-    removed at once)."""
+    long a name, and its first existing folder takes a new folder, or a new file if it is the run
+    dir itself (tried with a temporary one, removed at once)."""
     key = "hydra.sweep.dir" if multirun else "hydra.run.dir"
     HydraConfig.instance().set_config(cfg)
     try:
@@ -239,12 +239,14 @@ def check_output_dir(cfg: DictConfig, multirun: bool) -> None:
         existing = existing.parent
     if not existing.is_dir():
         raise BadInput(f"{key}={text} is not allowed; {existing} is a file, not a folder")
-    if existing == path:
-        return
     try:
-        tempfile.TemporaryDirectory(dir=existing).cleanup()
+        if existing == path:
+            tempfile.TemporaryFile(dir=path).close()
+        else:
+            tempfile.TemporaryDirectory(dir=existing).cleanup()
     except OSError as error:
-        raise BadInput(f"{key}={text} is not allowed; no folder can be made in {existing} ({error.strerror})") from None
+        made = "file" if existing == path else "folder"
+        raise BadInput(f"{key}={text} is not allowed; no {made} can be made in {existing} ({error.strerror})") from None
 
 
 def check_optuna_settings(cfg: DictConfig) -> None:

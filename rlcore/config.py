@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 from dataclasses import dataclass, field, fields
 from typing import Any
 
@@ -23,7 +24,13 @@ from rlcore.errors import ConfigError, UnknownKeyError, require
 from rlcore.sizes import FLOAT64, check_memory
 
 OPTIMIZED_METRICS = ("episodes_to_solve", "final_eval_return")
+MAX_ROLLOUT_WORKERS = 1024  # rlcore/rollout.py starts at most one per CPU of the machine it runs on
 MAX_SEED = 2**32 - 1  # numpy's legacy seed range (np.random.seed), which every seed of a job must fit
+
+
+def usable_cpus() -> int:
+    """The CPUs this process may run on (its affinity, which a cluster's job sets)."""
+    return len(os.sched_getaffinity(0))
 
 
 @dataclass
@@ -51,6 +58,15 @@ class TrainerConfig:
             "rollout_workers",
         ):
             require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
+        cpus = usable_cpus()
+        threads = self.torch_threads
+        require(threads <= cpus, "torch_threads", threads, f"at most the {cpus} CPUs of this process")
+        require(
+            self.rollout_workers <= MAX_ROLLOUT_WORKERS,
+            "rollout_workers",
+            self.rollout_workers,
+            f"at most {MAX_ROLLOUT_WORKERS} (a run starts no more than one per CPU)",
+        )
         require(
             0 < self.eval_success_threshold <= 1,
             "eval_success_threshold",

@@ -143,6 +143,8 @@ BAD_INPUT = [
     (["seed=4294967296"], "seed=4294967296 is not allowed; seed + seeds_per_job - 1 <= 4294967295"),
     (["seed=4294967295", "seeds_per_job=2"], "seed + seeds_per_job - 1 <= 4294967295"),
     (["seed=" + "9" * 2000], "(numpy's seed range)"),
+    (["trainer.torch_threads=" + "9" * 30], "trainer.torch_threads=" + "9" * 30 + " is not allowed; at most the"),
+    (["trainer.rollout_workers=100000"], "trainer.rollout_workers=100000 is not allowed; at most 1024"),
     (["-m", "seed=range(0)"], "seed=range(0) is a sweep over no values"),
     (["-m", "seed=range(0,10,0)"], "seed=range(0,10,0) is not a sweep Hydra can expand"),
     (["algo=null"], "algo=null is not allowed; algo takes an option's name: choose one of: actor_critic,"),

@@ -7,6 +7,7 @@ import errno
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import pytest
 import torch
@@ -100,6 +101,48 @@ def test_evaluate_on_a_corrupted_run_is_one_line(finished_run, monkeypatch, caps
         evaluate_script().main()
     assert exit_info.value.code == 2
     assert capsys.readouterr().err == f"error: {run_dir / '.hydra' / 'config.yaml'} cannot be read (ParserError)\n"
+
+
+def test_a_corrupted_hydra_config_is_written_again_on_the_next_start(finished_run):
+    run_dir, summary = finished_run
+    config = run_dir / ".hydra" / "config.yaml"
+    written = config.read_text()
+    (run_dir / "summary.json").unlink()
+    config.write_text("algo: [unclosed\n")
+    train(run_dir, *SHORT)
+    assert config.read_text() == written
+    assert without_wall_time(read_summary(run_dir)) == without_wall_time(summary)
+
+
+def read_only(folder: Path, command: list[str]) -> list[str]:
+    """``command`` run where ``folder`` is mounted read-only: in a user and mount namespace of its
+    own, as a root user (who ignores file modes) could not be stopped by a chmod."""
+    return ["unshare", "--user", "--map-root-user", "--mount", "sh", "-c",
+            'mount --bind -o ro "$0" "$0" && exec "$@"', str(folder), *command]  # fmt: skip
+
+
+@pytest.fixture
+def read_only_mounts(tmp_path):
+    probe = subprocess.run(read_only(tmp_path, ["touch", str(tmp_path / "x")]), capture_output=True, text=True)
+    if "Read-only file system" not in probe.stderr:
+        pytest.skip(f"no read-only mount can be made here: {probe.stderr.strip() or 'touch succeeded'}")
+
+
+@pytest.mark.usefixtures("read_only_mounts")
+@pytest.mark.parametrize("where", ["the run dir", "its parent"])
+def test_a_read_only_run_dir_is_refused_in_one_line_before_anything_is_written(finished_run, where):
+    run_dir, _ = finished_run
+    (run_dir / "summary.json").unlink()
+    folder = run_dir if where == "the run dir" else run_dir.parent
+    target = run_dir if where == "the run dir" else run_dir.parent / "new_run"
+    before = sorted(path.name for path in folder.iterdir())
+    command = read_only(folder, train_command(target, *SHORT))
+    refused = subprocess.run(command, cwd=ROOT, capture_output=True, text=True)
+    assert refused.returncode == 2
+    made = "file" if where == "the run dir" else "folder"
+    expected = f"hydra.run.dir={target} is not allowed; no {made} can be made in {folder} (Read-only file system)"
+    assert one_error_line(refused) == f"error: {expected}"
+    assert sorted(path.name for path in folder.iterdir()) == before
 
 
 def test_a_full_disk_while_checkpointing_keeps_the_previous_checkpoint(tmp_path, monkeypatch, capsys):

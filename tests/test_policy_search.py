@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 import torch
@@ -82,6 +84,14 @@ def test_workers_start_only_after_enough_rollout_time_and_never_hold_one_up():
     finally:
         patient.close()
         eager.close()
+
+
+def test_a_run_starts_no_more_rollout_processes_than_it_has_cpus():
+    rollouts = Rollouts("rlcore/CartPole-v0", {}, PolicyLayout(obs_dim=4, action_dim=1), workers=1024)
+    try:
+        assert rollouts.workers == len(os.sched_getaffinity(0))
+    finally:
+        rollouts.close()
 
 
 @pytest.mark.parametrize(
