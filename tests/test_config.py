@@ -201,6 +201,8 @@ BAD_INPUT = [
     (["algo=lspi", "env.actions=discrete", "algo.centres=[1000,1000,1000,1000]"], "algo.centres=[1000, 1000,"),
     (["algo=value_iteration", "env=gridworld", "env.size=100000"], "env.size=100000 is not allowed; with the other"),
     (["algo=cmaes", "algo.population=1000000000000"], "algo.population=1000000000000 is not allowed; with"),
+    (["experiment=power_ball_in_cup", "algo.population=" + "1" * 30], "1" * 30 + " is not allowed; with the"),
+    (["experiment=power_ball_in_cup", "algo.basis_functions=100000"], "about 671 GiB, more than the"),
     (["algo=cmaes", "algo.policy=mlp", "algo.hidden=[100000,100000]"], "algo.hidden=[100000, 100000] is not allowed"),
     (["hparams_search=cmaes_optuna", "hydra/launcher=basic"], "Key 'n_jobs' not in 'BasicLauncherConf'"),
     (["algo=cmaes", "algo.population=1"], "algo.population=1 is not allowed; population >= 2"),

@@ -98,8 +98,9 @@ class EpisodicLearner(Learner):
     @classmethod
     def memory_use(cls, config, observation_space, action_space) -> dict[str, int]:
         """The population of parameter vectors, the vectors kept per step, and a d x d matrix."""
-        if config.policy == "dmp":
-            return {}  # one DMP per joint: its size is the demonstration's
+        if config.policy == "dmp":  # one DMP per joint: d weights, and the d x d identity of its action_jacobian
+            d = action_space.shape[0] * config.basis_functions
+            return {"population": config.population * d * sizes.FLOAT64, "basis_functions": d * d * sizes.FLOAT64}
         from rlcore.rollout import PolicyLayout
 
         hidden = tuple(config.hidden) if config.policy == "mlp" else ()
