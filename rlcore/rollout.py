@@ -238,6 +238,7 @@ class Rollouts:
         """Start the ``workers - 1`` other processes (if not yet); ``wait`` until they are ready."""
         if not self._started:
             self._started = [_Worker(self.env_id, self.env_kwargs, self.layout) for _ in range(self.workers - 1)]
+            log.info(f"rollouts shared from now on with {len(self._started)} worker process(es)")
         if wait:
             for worker in self._started:
                 worker.poll_ready(timeout=None)

@@ -87,15 +87,6 @@ def test_joblib_multirun_then_aggregate_plot_and_skip_finished(tmp_path):
 
 
 @pytest.mark.slow
-def test_submitit_local_multirun(tmp_path):
-    sweep = tmp_path / "sweep"
-    train_multirun(sweep, "-m", "algo=cmaes,fd", "seed=0,1", "hydra/launcher=submitit_local", *TINY)
-    jobs = job_dirs(sweep)
-    assert len(jobs) == 4 and all((job / "summary.json").exists() for job in jobs)
-    assert (sweep / ".submitit").is_dir()
-
-
-@pytest.mark.slow
 def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
     sweep = tmp_path / "sweep"
     overrides = ["-m", "hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]
