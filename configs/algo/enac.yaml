@@ -10,5 +10,6 @@ demonstration: ball_in_cup   # the trajectory the dmp policy's weights are fitte
 population: 10          # episodes of the stochastic policy per gradient estimate
 exploration: sde        # sde (state-dependent, redrawn per episode) | gaussian (noise on every action)
 sigma0: 1.0             # initial exploration std: of each entry of Theta_e (sde), in action units (gaussian)
-step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
+step_size: 0.7          # length of each normalised step of [theta, log sigma]; alpha of a plain one
+step: normalised        # normalised (fixed length step_size) | plain (step_size * gradient: small near an optimum)
 learn_sigma: true       # adapt sigma along the gradient too

@@ -10,5 +10,6 @@ demonstration: ball_in_cup   # the trajectory the dmp policy's weights are fitte
 population: 10          # episodes of the stochastic policy per gradient estimate
 exploration: gaussian   # gaussian (noise on every action) | sde (state-dependent, redrawn per episode)
 sigma0: 0.3             # initial exploration std, in action units
-step_size: 0.7          # length of each (normalised) step of [theta, log sigma]
+step_size: 0.7          # length of each normalised step of [theta, log sigma]; alpha of a plain one
+step: normalised        # normalised (fixed length step_size) | plain (step_size * gradient: small near an optimum)
 learn_sigma: true       # adapt sigma along the gradient too

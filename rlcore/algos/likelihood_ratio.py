@@ -3,7 +3,10 @@
 Each iteration rolls out ``population`` episodes of the current stochastic policy (Gaussian or
 state-dependent exploration, each episode with its own noise seed), computes each episode's
 score vector psi_n (rlcore/likelihood.py) and return R_n, and steps theta and log sigma along
-an estimate of the (natural) gradient that the algorithm file defines.
+an estimate of the (natural) gradient that the algorithm file defines: by default a step of fixed
+length along it (``step=normalised``), or ``step_size`` times the estimate itself
+(``step=plain``, theta += alpha g: Peters & Schaal 2008's update, whose steps shrink with the
+gradient near an optimum).
 """
 
 from __future__ import annotations
@@ -20,6 +23,8 @@ from rlcore.errors import require
 from rlcore.likelihood import score_vectors
 from rlcore.rollout import EXPLORATIONS, Exploration, RolloutTask
 
+STEPS = ("normalised", "plain")
+
 
 @dataclass
 class LikelihoodRatioConfig(PolicySearchConfig):
@@ -27,6 +32,7 @@ class LikelihoodRatioConfig(PolicySearchConfig):
     exploration: str = "gaussian"
     sigma0: float = 0.3
     step_size: float = 0.7
+    step: str = "normalised"
     learn_sigma: bool = True
 
     def __post_init__(self):
@@ -35,6 +41,7 @@ class LikelihoodRatioConfig(PolicySearchConfig):
         require(self.exploration in EXPLORATIONS, "exploration", self.exploration, f"one of {list(EXPLORATIONS)}")
         require(self.sigma0 > 0, "sigma0", self.sigma0, "sigma0 > 0")
         require(self.step_size > 0, "step_size", self.step_size, "step_size > 0")
+        require(self.step in STEPS, "step", self.step, f"one of {list(STEPS)}")
 
 
 @dataclass
@@ -73,7 +80,8 @@ class LikelihoodRatioMethod(EpisodicLearner):
             direction[self.layout.size :] = 0
         norm = float(np.linalg.norm(direction))
         if norm > 0:
-            step = self.config.step_size * direction / norm
+            length = 1.0 / norm if self.config.step == "normalised" else 1.0
+            step = self.config.step_size * length * direction
             self.theta = self.theta + step[: self.layout.size]
             self.log_sigma = self.log_sigma + step[self.layout.size :]
         return {"gradient_norm": norm, "sigma_mean": float(np.exp(self.log_sigma).mean())}
