@@ -187,7 +187,7 @@ def sweep_combinations(swept: dict[str, str], fixed: list[str]) -> list[list[str
             row = [c[0] for c in choices]
             row[i], row[j] = a, b
             rows.append(row)
-    return [fixed + row for row in dict.fromkeys(tuple(row) for row in rows)]
+    return [fixed + list(row) for row in dict.fromkeys(tuple(row) for row in rows)]
 
 
 def split_overrides(overrides: list[str]) -> tuple[dict[str, str], list[str]]:

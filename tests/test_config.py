@@ -123,7 +123,7 @@ BAD_INPUT = [
     (["seed=1,2"], "seed=1,2 is a sweep: Hydra takes sweeps on the command line only with -m"),
     (["-m", "seed=range(3)", "algo.gamma=0.9,1.5"], "algo.gamma=1.5 is not allowed; 0 < gamma <= 1"),
     (["hparams_search=nope"], "hparams_search=nope is not available; choose one of: cmaes_optuna, nfqca_optuna"),
-    (["bocsi_csato=xx"], "bocsi_csato=xx is not available; choose one of: ea, fd, ng, ql, vp"),
+    (["bocsi_csato=xx"], "bocsi_csato=xx is not available; choose one of: ea, fd, ng, ng_gaussian, ql, vp, vp_plain"),
     (
         ["-m", "hparams_search=cmaes_optuna", "hydra.sweeper.params.algo.foo=interval(1,2)"],
         "unknown key 'algo.foo'; allowed keys: policy, hidden,",
@@ -146,6 +146,8 @@ BAD_INPUT = [
     (["trainer.torch_threads=" + "9" * 30], "trainer.torch_threads=" + "9" * 30 + " is not allowed; at most the"),
     (["trainer.rollout_workers=100000"], "trainer.rollout_workers=100000 is not allowed; at most 1024"),
     (["-m", "seed=range(0)"], "seed=range(0) is a sweep over no values"),
+    # 68 combinations, beyond the 64 checked one by one: the pairs off the diagonal are checked too
+    (["-m", "seed=range(17)", "env=cartpole,gridworld", "algo=cmaes,value_iteration"], "is not allowed; algo="),
     (["-m", "seed=range(0,10,0)"], "seed=range(0,10,0) is not a sweep Hydra can expand"),
     (["algo=null"], "algo=null is not allowed; algo takes an option's name: choose one of: actor_critic,"),
     (["env=1"], "env=1 is not allowed; env takes an option's name"),
