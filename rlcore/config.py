@@ -40,12 +40,16 @@ class TrainerConfig:
     eval_every: int = 1
     eval_episodes: int = 5
     stop_when_solved: bool = True
+    stop_when_converged: bool = False
     eval_stop_at_failure: bool = False
     eval_success_threshold: float = 1.0
     checkpoint_every: int = 1
     progress: bool = True
     torch_threads: int = 1
     rollout_workers: int = 2
+    convergence_test: str = "return_change"
+    convergence_window: int = 10
+    convergence_threshold: float = 0.01
 
     def __post_init__(self):
         for key in (
@@ -56,6 +60,7 @@ class TrainerConfig:
             "checkpoint_every",
             "torch_threads",
             "rollout_workers",
+            "convergence_window",
         ):
             require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
         cpus = usable_cpus()
@@ -67,6 +72,13 @@ class TrainerConfig:
             self.rollout_workers,
             f"at most {MAX_ROLLOUT_WORKERS} (a run starts no more than one per CPU)",
         )
+        require(
+            self.convergence_test == "return_change" or self.convergence_test.startswith("train/"),
+            "convergence_test",
+            self.convergence_test,
+            "return_change, or train/<a metric the learner logs>, e.g. train/gradient_norm",
+        )
+        require(self.convergence_threshold >= 0, "convergence_threshold", self.convergence_threshold, ">= 0")
         require(
             0 < self.eval_success_threshold <= 1,
             "eval_success_threshold",

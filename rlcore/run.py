@@ -228,6 +228,7 @@ def train_in(cfg: DictConfig, experiment: Experiment, run_dir: Path) -> float:
         "actions": experiment.env.actions,
         "seed": experiment.seed,
         "episodes_to_solve": progress.episodes_to_solve,
+        "episodes_to_converge": progress.episodes_to_converge,
         "total_episodes": progress.episodes,
         "total_steps": progress.steps,
         "iterations": progress.iterations,

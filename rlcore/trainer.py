@@ -9,7 +9,9 @@ episode from its own seeded start state -- and hands the episodes to ``algo.tell
 Every ``eval_every`` iterations the greedy policy is run on ``eval_episodes`` fixed start states;
 the first evaluation in which at least ``eval_success_threshold`` of them succeed (default 1.0:
 all of them) sets ``episodes_to_solve`` (training episodes consumed so far), the number the seeds
-measure learning by.
+measure learning by. The learner's own convergence test (``convergence_test``: the training
+return stops changing, or a metric the learner logs, such as its gradient norm, falls below a
+threshold) sets ``episodes_to_converge``, which Bocsi & Csato count (seed 001, sec. 3).
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ import os
 import random
 import time
 from collections import deque
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import gymnasium as gym
@@ -30,7 +32,7 @@ from tqdm import tqdm
 from rlcore.algos.base import Learner, check_finite_losses
 from rlcore.config import TrainerConfig
 from rlcore.episode import run_episode
-from rlcore.errors import BadInput, TrainingDiverged
+from rlcore.errors import BadInput, ConfigError, TrainingDiverged
 from rlcore.logger import RunLogger
 from rlcore.rollout import Rollouts, RolloutTask
 
@@ -49,6 +51,8 @@ class Progress:
     episodes_to_solve: int | None = None
     last_eval_return: float | None = None
     last_eval_iteration: int | None = None
+    episodes_to_converge: int | None = None
+    convergence_values: list[float] = field(default_factory=list)  # per iteration, the last 2 windows
     wall_time_s: float = 0.0
 
 
@@ -110,6 +114,7 @@ class Trainer:
                 "time/episodes": progress.episodes,
                 "time/iterations": progress.iterations,
             }
+            self._test_convergence(episodes, metrics)
             if progress.iterations % config.eval_every == 0 or self._done():
                 metrics.update(self._evaluate())
             logger.log(progress.steps, progress.episodes, metrics)
@@ -144,8 +149,39 @@ class Trainer:
         return [(e.episode_return, e.length) for e in episodes], losses
 
     def _done(self) -> bool:
-        solved = self.progress.episodes_to_solve is not None
-        return self.progress.episodes >= self.config.max_episodes or (self.config.stop_when_solved and solved)
+        """The budget is spent, or every condition the run stops at (solved, converged) holds."""
+        config, progress = self.config, self.progress
+        if progress.episodes >= config.max_episodes:
+            return True
+        solved, converged = progress.episodes_to_solve is not None, progress.episodes_to_converge is not None
+        stops = [(config.stop_when_solved, solved), (config.stop_when_converged, converged)]
+        return any(wanted for wanted, _ in stops) and all(held for wanted, held in stops if wanted)
+
+    def _test_convergence(self, episodes: list[tuple[float, int]], metrics: dict[str, float]) -> None:
+        """Set ``episodes_to_converge`` the first time the learner's convergence test fires."""
+        config, progress = self.config, self.progress
+        if config.convergence_test == "return_change":
+            value = float(np.mean([episode_return for episode_return, _ in episodes]))
+        elif config.convergence_test in metrics:
+            value = metrics[config.convergence_test]
+        else:
+            logged = sorted(key for key in metrics if key.startswith("train/"))
+            allowed = f"return_change, or one of the metrics this learner logs: {', '.join(logged) or 'none'}"
+            raise ConfigError("trainer.convergence_test", config.convergence_test, allowed)
+        window = config.convergence_window
+        progress.convergence_values = [*progress.convergence_values, value][-2 * window :]
+        if progress.episodes_to_converge is not None:
+            return
+        values = progress.convergence_values
+        if config.convergence_test == "return_change":
+            if len(values) < 2 * window:
+                return
+            before, last = np.mean(values[:window]), np.mean(values[window:])
+            converged = abs(last - before) <= config.convergence_threshold * max(abs(before), 1.0)
+        else:
+            converged = len(values) >= window and np.mean(values[-window:]) <= config.convergence_threshold
+        if converged:
+            progress.episodes_to_converge = progress.episodes
 
     def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> tuple[float, int, bool]:
         algo = self.algo
