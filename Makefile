@@ -67,13 +67,17 @@ peers: $(STAMP)
 	$(PYTHON) -m pip install --quiet -e ".[peers]"
 	$(PYTHON) scripts/bench_peers.py
 
-# The Bocsi & Csato comparison (experiments/bocsi_csato_pole_balancing/): 5 methods x 80 seeds on
-# both cores, then its table and box plot. Rerunning skips the finished runs.
+# The Bocsi & Csato comparison (experiments/bocsi_csato_pole_balancing/): 7 methods x 80 seeds on
+# both cores, then its tables and box plots (episodes to solve, episodes to converge). Rerunning
+# skips the finished runs.
 BOCSI := experiments/bocsi_csato_pole_balancing
+BOCSI_ORDER := ql,fd,vp,vp_plain,ng,ng_gaussian,ea
 bocsi-csato: $(STAMP)
 	-$(PYTHON) train.py -m experiment=bocsi_csato $(ARGS)
-	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order ql,fd,vp,ng,ea --out $(BOCSI) \
+	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order $(BOCSI_ORDER) --out $(BOCSI) \
 		--title "Pole balancing: episodes until a good policy, 80 seeds per method"
+	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order $(BOCSI_ORDER) --out $(BOCSI) \
+		--metric episodes_to_converge --title "Pole balancing: episodes until the convergence test fires"
 
 clean:
 	rm -rf runs .pytest_cache build dist

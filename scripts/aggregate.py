@@ -1,6 +1,6 @@
 """Episodes to solve per method over a multirun: a table and a box plot from every run's summary.json.
 
-    python scripts/aggregate.py DIR... [--group-by KEY] [--order a,b,c] [--out DIR] [--title TEXT]
+    python scripts/aggregate.py DIR... [--group-by KEY] [--order a,b,c] [--metric KEY] [--out DIR] [--title TEXT]
 
 Runs are grouped by their overrides less the seed, or by the value of one override
 (``--group-by algo``). For each group: runs, unsolved runs (failure rate: no evaluation solved the
@@ -10,7 +10,9 @@ its budget, and the interquartile mean (IQM) of all runs, unsolved ones at their
 bootstrap interval (rlcore/statistics.py). For each pair of groups: the difference of their IQMs
 with its interval, separable when it excludes 0. Written to ``<out>/results.{md,json}`` and
 ``<out>/episodes_to_solve.png`` (a box plot of the solved runs, failures under each name, the IQMs
-and their intervals as error bars).
+and their intervals as error bars). ``--metric episodes_to_converge`` makes the same from the
+episodes until the learner's convergence test fired (``results_episodes_to_converge.{md,json}``,
+``episodes_to_converge.png``): a run whose test never fired counts as a failure.
 """
 
 from __future__ import annotations
@@ -31,11 +33,9 @@ from rlcore.results import find_runs, group  # noqa: E402
 from rlcore.statistics import failure_interval, iqm, iqm_difference_interval, iqm_interval  # noqa: E402
 
 
-def method_row(label: str, summaries: list[dict]) -> dict:
-    solved = [s["episodes_to_solve"] for s in summaries if s["episodes_to_solve"] is not None]
-    budget_counted = [
-        s["episodes_to_solve"] if s["episodes_to_solve"] is not None else s["total_episodes"] for s in summaries
-    ]
+def method_row(label: str, summaries: list[dict], metric: str = "episodes_to_solve") -> dict:
+    solved = [s[metric] for s in summaries if s.get(metric) is not None]
+    budget_counted = [s[metric] if s.get(metric) is not None else s["total_episodes"] for s in summaries]
     median, q25, q75 = median_iqr(solved) if solved else (None, None, None)
     failures = len(summaries) - len(solved)
     return {
@@ -117,7 +117,7 @@ def markdown(rows: list[dict], pairs: list[dict], title: str, meta: dict, unfini
     return "\n".join(lines) + "\n"
 
 
-def box_plot(rows: list[dict], title: str, path: Path) -> None:
+def box_plot(rows: list[dict], title: str, path: Path, metric: str) -> None:
     """Episodes until a good policy was found, per method (seed 001, Figure 1(b)); failures under the names."""
     figure, axes = plt.subplots(figsize=(1.4 * len(rows) + 2, 4.5))
     data = [r["episodes_to_solve"] or [np.nan] for r in rows]
@@ -133,7 +133,7 @@ def box_plot(rows: list[dict], title: str, path: Path) -> None:
     axes.set_yscale("log")
     if not any(r["episodes_to_solve"] for r in rows):
         axes.set_ylim(1, max(r["mean_with_failures_at_budget"] for r in rows))
-    axes.set_ylabel("episodes until solved (log scale)")
+    axes.set_ylabel(f"{metric.replace('_', ' ')} (log scale)")
     axes.set_title(title)
     axes.grid(axis="y", alpha=0.3)
     figure.tight_layout()
@@ -146,6 +146,7 @@ def main() -> None:
     parser.add_argument("dirs", nargs="+", type=Path, help="multirun directories (searched recursively)")
     parser.add_argument("--group-by", help="an override whose value names the group, e.g. algo")
     parser.add_argument("--order", help="comma-separated group labels, in the order of the table and plot")
+    parser.add_argument("--metric", default="episodes_to_solve", choices=["episodes_to_solve", "episodes_to_converge"])
     parser.add_argument("--out", type=Path, help="where results.{md,json} and the PNG go (default: the first DIR)")
     parser.add_argument("--title", default="Episodes until the greedy policy solves the task")
     args = parser.parse_args()
@@ -162,19 +163,21 @@ def main() -> None:
         if unknown:
             raise SystemExit(f"error: --order names {unknown}, which are not among the groups {labels}")
         labels = order + [label for label in labels if label not in order]
-    rows = [method_row(label, [r.summary for r in groups[label]]) for label in labels]
+    rows = [method_row(label, [r.summary for r in groups[label]], args.metric) for label in labels]
     pairs = differences(rows)
 
     out = args.out or args.dirs[0]
     out.mkdir(parents=True, exist_ok=True)
     meta = provenance()
     unfinished = len(records) - len(finished)
-    results = {**meta, "unfinished_runs": unfinished, "methods": rows, "differences": pairs}
-    (out / "results.json").write_text(json.dumps(results, indent=2))
-    (out / "results.md").write_text(markdown(rows, pairs, args.title, meta, unfinished))
-    box_plot(rows, args.title, out / "episodes_to_solve.png")
-    print((out / "results.md").read_text())
-    print(f"written: {out / 'results.md'}, {out / 'results.json'}, {out / 'episodes_to_solve.png'}")
+    results = {**meta, "metric": args.metric, "unfinished_runs": unfinished, "methods": rows, "differences": pairs}
+    stem = "results" if args.metric == "episodes_to_solve" else f"results_{args.metric}"
+    table, data, figure = out / f"{stem}.md", out / f"{stem}.json", out / f"{args.metric}.png"
+    data.write_text(json.dumps(results, indent=2))
+    table.write_text(markdown(rows, pairs, args.title, meta, unfinished))
+    box_plot(rows, args.title, figure, args.metric)
+    print(table.read_text())
+    print(f"written: {table}, {data}, {figure}")
 
 
 if __name__ == "__main__":

@@ -109,3 +109,33 @@ def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
 
 def storage(sweep: Path) -> str:
     return f"sqlite:///{sweep / 'optuna.db'}"
+
+
+def test_the_papers_variants_through_the_bocsi_csato_preset_and_aggregate(tmp_path):
+    sweep = tmp_path / "sweep"
+    budget = ["trainer.max_episodes=20", "trainer.eval_episodes=1", f"hydra.sweep.dir={sweep}"]
+    train_multirun(sweep, "-m", "experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "seed=1000,1001", *budget)
+    jobs = job_dirs(sweep)
+    names = [f"bocsi_csato={m},seed={s}" for m in ("ng_gaussian", "vp_plain") for s in (1000, 1001)]
+    assert [",".join(j.name.split(",")[:2]) for j in jobs] == names
+    for job in jobs:
+        config = yaml.safe_load((job / ".hydra" / "config.yaml").read_text())
+        expected = ("reinforce", "plain") if "vp_plain" in job.name else ("npg", "normalised")
+        assert (config["algo"]["name"], config["algo"]["step"]) == expected
+        assert config["algo"]["exploration"] == "gaussian" and config["trainer"]["stop_when_converged"]
+        assert "episodes_to_converge" in json.loads((job / "summary.json").read_text())
+    out = tmp_path / "table"
+    for metric in ("episodes_to_solve", "episodes_to_converge"):
+        script("scripts/aggregate.py", str(sweep), "--group-by", "bocsi_csato", "--metric", metric, "--out", str(out))
+    for stem, metric in (("results", "episodes_to_solve"), ("results_episodes_to_converge", "episodes_to_converge")):
+        results = json.loads((out / f"{stem}.json").read_text())
+        assert results["metric"] == metric
+        assert [m["method"] for m in results["methods"]] == ["ng_gaussian", "vp_plain"]
+        for method in results["methods"]:
+            low, high = method["failure_rate_ci"]
+            assert low <= method["failure_rate"] <= high and method["runs"] == 2
+            assert method["iqm_ci"][0] <= method["iqm_failures_at_budget"] <= method["iqm_ci"][1]
+        (pair,) = results["differences"]
+        assert (pair["a"], pair["b"]) == ("ng_gaussian", "vp_plain")
+        assert "IQM (failures at budget) [95% CI]" in (out / f"{stem}.md").read_text()
+        assert_real_png(out / f"{metric}.png")

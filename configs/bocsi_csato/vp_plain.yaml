@@ -7,7 +7,7 @@ defaults:
 
 algo:
   step: plain
-  step_size: 0.002
+  step_size: 0.0005
 
 trainer:
   max_episodes: 2000

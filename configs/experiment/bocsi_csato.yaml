@@ -1,6 +1,8 @@
 # @package _global_
 # Bocsi & Csato's comparison on the pole-balancing car (seed 001, sec. 3): QL, FD, VP, NG and EA,
-# linear policies, episodes until a good policy is found, 80 seeds each, two jobs at a time:
+# and the paper's readings of VP (plain gradient steps) and NG (Gaussian action noise); linear
+# policies; episodes until a good policy is found and until the learner's convergence test fires;
+# 80 fresh seeds each (1000-1079: no default was chosen on them), two jobs at a time:
 #   make bocsi-csato   (= python train.py -m experiment=bocsi_csato, then scripts/aggregate.py on its runs)
 # A rerun skips the runs that have a summary.json. Fewer seeds or methods: a sweep on the command
 # line replaces the preset's, e.g. python train.py -m experiment=bocsi_csato 'seed=range(10)' bocsi_csato=vp,ng
@@ -11,6 +13,10 @@ trainer:
   rollout_workers: 1   # the two cores run two jobs; each rolls its populations out in-process
   progress: false      # 400 progress bars would interleave
   eval_stop_at_failure: true  # only episodes_to_solve is compared: evaluations end at their first failure
+  stop_when_converged: true   # a run ends once it has solved the task and its convergence test has fired
+  convergence_test: return_change  # the paper's counting: the training return stops changing,
+  convergence_window: 5            # over two windows of 5 iterations,
+  convergence_threshold: 0.02      # by at most 2%
 
 hydra:
   sweep:
@@ -18,8 +24,8 @@ hydra:
     subdir: ${hydra.job.override_dirname}
   sweeper:
     params:
-      bocsi_csato: ql,fd,vp,ng,ea
-      seed: range(80)
+      bocsi_csato: ql,fd,vp,ng,ea,vp_plain,ng_gaussian
+      seed: range(1000,1080)
   launcher:
     n_jobs: 2
   job:
