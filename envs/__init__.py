@@ -1,6 +1,7 @@
 """MuJoCo environments of rlcore, registered with gymnasium on import.
 
 ``import rlcore.envs`` makes ``gymnasium.make("rlcore/CartPole-v0", task=..., actions=...)`` and
+``gymnasium.make("rlcore/PoleCar-v0", actions=...)`` (the pole-balancing car on a floor) and
 ``gymnasium.make("rlcore/GridWorld-v0", size=..., slip=..., task=...)`` and
 ``gymnasium.make("rlcore/StandUp-v0")`` and ``gymnasium.make("rlcore/BallInCup-v0")`` available, and
 ``gymnasium.make("rlcore/Bicycle-v0", task=...)``: Randløv & Alstrøm's bicycle, the one env that is
@@ -19,6 +20,7 @@ if "DISPLAY" not in os.environ:
 # and order-enforcing wrappers are left off and only TimeLimit remains.
 for env_id, entry_point, max_episode_steps in (
     ("rlcore/CartPole-v0", "rlcore.envs.cartpole:CartPoleEnv", 1000),
+    ("rlcore/PoleCar-v0", "rlcore.envs.polecar:PoleCarEnv", 1000),
     ("rlcore/StandUp-v0", "rlcore.envs.standup:StandUpEnv", 250),
     ("rlcore/BallInCup-v0", "rlcore.envs.ball_in_cup:BallInCupEnv", 250),
     ("rlcore/Bicycle-v0", "rlcore.envs.bicycle:BicycleEnv", 72000),
@@ -33,4 +35,4 @@ for env_id, entry_point, max_episode_steps in (
 gym.register(id="rlcore/GridWorld-v0", entry_point="rlcore.envs.gridworld:GridWorldEnv", max_episode_steps=200)
 
 # these render rgb_array frames offscreen
-MUJOCO_ENV_IDS = ("rlcore/CartPole-v0", "rlcore/StandUp-v0", "rlcore/BallInCup-v0")
+MUJOCO_ENV_IDS = ("rlcore/CartPole-v0", "rlcore/PoleCar-v0", "rlcore/StandUp-v0", "rlcore/BallInCup-v0")

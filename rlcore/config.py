@@ -159,6 +159,38 @@ class GridWorldConfig:
 
 
 @dataclass
+class PoleCarConfig:
+    """``rlcore/PoleCar-v0``, the pole-balancing car on a floor (no rail); the cart-pole's interface."""
+
+    name: str = "polecar"
+    id: str = "rlcore/PoleCar-v0"
+    task: str = "balance"
+    actions: str = "continuous"
+    discrete_forces: list[float] = field(default_factory=lambda: [-10.0, 0.0, 10.0])
+    max_episode_steps: int = 1000
+
+    def __post_init__(self):
+        require(self.task == "balance", "task", self.task, "the pole-balancing car has one task: balance")
+        require(self.actions in ACTIONS, "actions", self.actions, f"one of {list(ACTIONS)}")
+        require(len(self.discrete_forces) >= 2, "discrete_forces", list(self.discrete_forces), "at least two forces")
+        require(
+            all(abs(f) <= 10 for f in self.discrete_forces),
+            "discrete_forces",
+            list(self.discrete_forces),
+            "traction forces within the wheel motors' +-10 N",
+        )
+        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+
+    def make_kwargs(self, training: bool = False) -> dict[str, Any]:
+        return {
+            "task": self.task,
+            "actions": self.actions,
+            "discrete_forces": tuple(self.discrete_forces),
+            "max_episode_steps": self.max_episode_steps,
+        }
+
+
+@dataclass
 class StandUpConfig:
     """``rlcore/StandUp-v0``, the stand-up leg; one task and continuous torques only."""
 
@@ -247,6 +279,7 @@ class BicycleConfig:
 
 ENVIRONMENTS = {
     "cartpole": CartPoleConfig,
+    "polecar": PoleCarConfig,
     "gridworld": GridWorldConfig,
     "standup": StandUpConfig,
     "ball_in_cup": BallInCupConfig,

@@ -10,7 +10,7 @@ import pytest
 import rlcore.envs  # noqa: F401
 
 
-@pytest.mark.parametrize("env_id", ["rlcore/CartPole-v0", "rlcore/StandUp-v0", "rlcore/BallInCup-v0"])
+@pytest.mark.parametrize("env_id", rlcore.envs.MUJOCO_ENV_IDS)
 def test_rgb_array_rendering_offscreen(env_id):
     env = gym.make(env_id, render_mode="rgb_array", width=160, height=120)
     env.reset(seed=0)
