@@ -67,17 +67,19 @@ peers: $(STAMP)
 	$(PYTHON) -m pip install --quiet -e ".[peers]"
 	$(PYTHON) scripts/bench_peers.py
 
-# The Bocsi & Csato comparison (experiments/bocsi_csato_pole_balancing/): 7 methods x 80 seeds on
-# both cores, then its tables and box plots (episodes to solve, episodes to converge). Rerunning
-# skips the finished runs.
+# The Bocsi & Csato comparison (experiments/bocsi_csato_pole_balancing/): 7 methods x 80 seeds x 2
+# robots on both cores, then per robot its tables and box plots (episodes to solve, episodes to
+# converge). Rerunning skips the finished runs.
 BOCSI := experiments/bocsi_csato_pole_balancing
 BOCSI_ORDER := ql,fd,vp,vp_plain,ng,ng_gaussian,ea
 bocsi-csato: $(STAMP)
 	-$(PYTHON) train.py -m experiment=bocsi_csato $(ARGS)
-	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order $(BOCSI_ORDER) --out $(BOCSI) \
-		--title "Pole balancing: episodes until a good policy, 80 seeds per method"
-	$(PYTHON) scripts/aggregate.py $(BOCSI)/runs --group-by bocsi_csato --order $(BOCSI_ORDER) --out $(BOCSI) \
-		--metric episodes_to_converge --title "Pole balancing: episodes until the convergence test fires"
+	for robot in cartpole polecar; do \
+		for metric in episodes_to_solve episodes_to_converge; do \
+			$(PYTHON) scripts/aggregate.py $(BOCSI)/runs/*,env=$$robot,* --group-by bocsi_csato --order $(BOCSI_ORDER) \
+				--metric $$metric --out $(BOCSI)/$$robot --title "$$robot: $$metric, 80 seeds per method" || exit 1; \
+		done; \
+	done
 
 clean:
 	rm -rf runs .pytest_cache build dist

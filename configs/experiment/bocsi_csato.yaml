@@ -1,5 +1,6 @@
 # @package _global_
-# Bocsi & Csato's comparison on the pole-balancing car (seed 001, sec. 3): QL, FD, VP, NG and EA,
+# Bocsi & Csato's comparison (seed 001, sec. 3) on two robots, the cart-pole on its rail and the
+# pole-balancing car on a floor (env=polecar, the paper's robot): QL, FD, VP, NG and EA,
 # and the paper's readings of VP (plain gradient steps) and NG (Gaussian action noise); linear
 # policies; episodes until a good policy is found and until the learner's convergence test fires;
 # 80 fresh seeds each (1000-1079: no default was chosen on them), two jobs at a time:
@@ -25,6 +26,7 @@ hydra:
   sweeper:
     params:
       bocsi_csato: ql,fd,vp,ng,ea,vp_plain,ng_gaussian
+      env: cartpole,polecar
       seed: range(1000,1080)
   launcher:
     n_jobs: 2
