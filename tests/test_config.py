@@ -98,7 +98,7 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 BAD_INPUT = [
     (["algo=foo"], "algo=foo is not available; choose one of: actor_critic, cmaes, "),
-    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, bicycle, cartpole, gridworld, standup"),
+    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, bicycle, cartpole, gridworld, polecar, standup"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),

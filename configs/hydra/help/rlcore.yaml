@@ -30,6 +30,9 @@ template: |
   trainer.eval_every            evaluate the greedy policy every this many iterations
   trainer.eval_episodes         greedy episodes per evaluation, from fixed start states
   trainer.stop_when_solved      end the run at its first evaluation that solves the task
+  trainer.stop_when_converged   end it once the convergence test has fired (with both: once both hold)
+  trainer.convergence_test      return_change | train/<metric>: sets episodes_to_converge (see
+                                trainer.convergence_window and trainer.convergence_threshold)
   trainer.eval_success_threshold  the fraction of evaluation episodes that must succeed to solve it
   trainer.eval_stop_at_failure  end an evaluation once it cannot reach the threshold (same episodes_to_solve, less time)
   trainer.checkpoint_every      iterations between checkpoints
