@@ -41,7 +41,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from rlcore.envs.mujoco_env import MujocoEnv
+from rlcore.envs.mujoco_env import MujocoEnv, force_actions, motor_command
 
 MODEL_PATH = Path(__file__).parent / "assets" / "cartpole.xml"
 
@@ -85,18 +85,7 @@ class CartPoleEnv(MujocoEnv):
         self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
         self.max_force = float(self.model.actuator_gear[0, 0])
 
-        if actions == "continuous":
-            self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-            self._controls = None
-        else:
-            forces = np.asarray(discrete_forces, dtype=np.float64)
-            if forces.ndim != 1 or len(forces) < 2 or np.any(np.abs(forces) > self.max_force):
-                raise ValueError(
-                    f"discrete_forces={list(discrete_forces)} must list at least two forces "
-                    f"within +-{self.max_force:g} N"
-                )
-            self.action_space = gym.spaces.Discrete(len(forces))
-            self._controls = forces / self.max_force
+        self.action_space, self._controls = force_actions(actions, discrete_forces, self.max_force)
         if observation == "angle":
             high = np.array([np.inf, np.pi, np.inf, np.inf], dtype=np.float32)
         else:
@@ -121,10 +110,7 @@ class CartPoleEnv(MujocoEnv):
         return self._observation(), {"is_success": False}
 
     def step(self, action):
-        if self._controls is None:
-            control = min(1.0, max(-1.0, float(action[0])))
-        else:
-            control = float(self._controls[int(action)])
+        control = motor_command(action, self._controls)
         self.data.ctrl[0] = control
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 

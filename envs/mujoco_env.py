@@ -4,6 +4,25 @@ from pathlib import Path
 
 import gymnasium as gym
 import mujoco
+import numpy as np
+
+
+def force_actions(actions: str, discrete_forces, max_force: float) -> tuple[gym.Space, np.ndarray | None]:
+    """The action space of a robot pushed by one force of at most ``max_force`` newtons, and the
+    motor commands of its discrete actions: a Box(-1, 1) of the command (``continuous``, commands
+    None), or Discrete(n) over ``discrete_forces`` (``discrete``)."""
+    if actions == "continuous":
+        return gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32), None
+    forces = np.asarray(discrete_forces, dtype=np.float64)
+    if forces.ndim != 1 or len(forces) < 2 or np.any(np.abs(forces) > max_force):
+        listed = list(discrete_forces)
+        raise ValueError(f"discrete_forces={listed} must list at least two forces within +-{max_force:g} N")
+    return gym.spaces.Discrete(len(forces)), forces / max_force
+
+
+def motor_command(action, commands: np.ndarray | None) -> float:
+    """The command in [-1, 1] of an action of :func:`force_actions`' space."""
+    return min(1.0, max(-1.0, float(action[0]))) if commands is None else float(commands[int(action)])
 
 
 class MujocoEnv(gym.Env):

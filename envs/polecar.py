@@ -37,7 +37,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-from rlcore.envs.mujoco_env import MujocoEnv
+from rlcore.envs.mujoco_env import MujocoEnv, force_actions, motor_command
 
 MODEL_PATH = Path(__file__).parent / "assets" / "polecar.xml"
 
@@ -78,17 +78,7 @@ class PoleCarEnv(MujocoEnv):
         self._car = int(model.body("car").id)
         self._rest_height = self._settled_height()
 
-        if actions == "continuous":
-            self.action_space = gym.spaces.Box(-1.0, 1.0, shape=(1,), dtype=np.float32)
-            self._controls = None
-        else:
-            forces = np.asarray(discrete_forces, dtype=np.float64)
-            if forces.ndim != 1 or len(forces) < 2 or np.any(np.abs(forces) > MAX_TRACTION):
-                raise ValueError(
-                    f"discrete_forces={list(discrete_forces)} must list at least two forces within +-{MAX_TRACTION:g} N"
-                )
-            self.action_space = gym.spaces.Discrete(len(forces))
-            self._controls = forces / MAX_TRACTION
+        self.action_space, self._controls = force_actions(actions, discrete_forces, MAX_TRACTION)
         high = np.array([np.inf, np.pi, np.inf, np.inf], dtype=np.float32)
         self.observation_space = gym.spaces.Box(-high, high, dtype=np.float32)
 
@@ -112,10 +102,7 @@ class PoleCarEnv(MujocoEnv):
         return self._observation(), {"is_success": False}
 
     def step(self, action):
-        if self._controls is None:
-            control = min(1.0, max(-1.0, float(action[0])))
-        else:
-            control = float(self._controls[int(action)])
+        control = motor_command(action, self._controls)
         self.data.ctrl[:] = control
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 

@@ -87,6 +87,22 @@ class TrainerConfig:
         )
 
 
+def check_force_actions(env) -> None:
+    """The keys the cart-pole and the pole-balancing car share: their actions (a 10 N force, or a
+    choice among ``discrete_forces``) and episode length."""
+    require(env.actions in ACTIONS, "actions", env.actions, f"one of {list(ACTIONS)}")
+    require(len(env.discrete_forces) >= 2, "discrete_forces", list(env.discrete_forces), "at least two forces")
+    forces_fit = all(abs(f) <= 10 for f in env.discrete_forces)
+    require(forces_fit, "discrete_forces", list(env.discrete_forces), "forces within the motor's +-10 N")
+    require(env.max_episode_steps >= 1, "max_episode_steps", env.max_episode_steps, "max_episode_steps >= 1")
+
+
+def force_action_kwargs(env) -> dict[str, Any]:
+    """The ``gymnasium.make`` arguments of the keys of :func:`check_force_actions` and the task."""
+    kwargs = {"task": env.task, "actions": env.actions, "discrete_forces": tuple(env.discrete_forces)}
+    return {**kwargs, "max_episode_steps": env.max_episode_steps}
+
+
 @dataclass
 class CartPoleConfig:
     """``rlcore/CartPole-v0``; the keys other than ``name`` and ``id`` go to ``gymnasium.make``."""
@@ -102,16 +118,8 @@ class CartPoleConfig:
 
     def __post_init__(self):
         require(self.task in TASKS, "task", self.task, f"one of {list(TASKS)}")
-        require(self.actions in ACTIONS, "actions", self.actions, f"one of {list(ACTIONS)}")
         require(self.observation in OBSERVATIONS, "observation", self.observation, f"one of {list(OBSERVATIONS)}")
-        require(len(self.discrete_forces) >= 2, "discrete_forces", list(self.discrete_forces), "at least two forces")
-        require(
-            all(abs(f) <= 10 for f in self.discrete_forces),
-            "discrete_forces",
-            list(self.discrete_forces),
-            "forces within the motor's +-10 N",
-        )
-        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+        check_force_actions(self)
         require(
             len(self.train_start_spread) in (0, 4) and all(h >= 0 for h in self.train_start_spread),
             "train_start_spread",
@@ -121,13 +129,7 @@ class CartPoleConfig:
 
     def make_kwargs(self, training: bool = False) -> dict[str, Any]:
         """The env's arguments; the training env of a step-based learner also gets ``train_start_spread``."""
-        kwargs = {
-            "task": self.task,
-            "actions": self.actions,
-            "discrete_forces": tuple(self.discrete_forces),
-            "max_episode_steps": self.max_episode_steps,
-            "observation": self.observation,
-        }
+        kwargs = {**force_action_kwargs(self), "observation": self.observation}
         if training and self.train_start_spread:
             kwargs["start_spread"] = tuple(self.train_start_spread)
         return kwargs
@@ -171,23 +173,10 @@ class PoleCarConfig:
 
     def __post_init__(self):
         require(self.task == "balance", "task", self.task, "the pole-balancing car has one task: balance")
-        require(self.actions in ACTIONS, "actions", self.actions, f"one of {list(ACTIONS)}")
-        require(len(self.discrete_forces) >= 2, "discrete_forces", list(self.discrete_forces), "at least two forces")
-        require(
-            all(abs(f) <= 10 for f in self.discrete_forces),
-            "discrete_forces",
-            list(self.discrete_forces),
-            "traction forces within the wheel motors' +-10 N",
-        )
-        require(self.max_episode_steps >= 1, "max_episode_steps", self.max_episode_steps, "max_episode_steps >= 1")
+        check_force_actions(self)
 
     def make_kwargs(self, training: bool = False) -> dict[str, Any]:
-        return {
-            "task": self.task,
-            "actions": self.actions,
-            "discrete_forces": tuple(self.discrete_forces),
-            "max_episode_steps": self.max_episode_steps,
-        }
+        return force_action_kwargs(self)
 
 
 @dataclass
