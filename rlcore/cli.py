@@ -10,6 +10,7 @@ exists. Then Hydra runs the job (or the sweep's jobs) in ``run_job``.
 from __future__ import annotations
 
 import contextlib
+import copy
 import itertools
 import logging
 import math
@@ -22,6 +23,7 @@ from pathlib import Path
 
 import hydra
 from hydra import compose, initialize_config_dir
+from hydra._internal.config_loader_impl import ConfigLoaderImpl
 from hydra._internal.utils import get_args_parser
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.hydra_config import HydraConfig
@@ -313,15 +315,38 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
             if multirun:
                 check_optuna_settings(cfg)
             combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
+        composed: dict[tuple, DictConfig] = {}
         for combination in combinations:
             with one_line_errors(combination):
-                if combination == first:  # composed above
-                    combination_cfg = cfg
-                else:
-                    combination_cfg = compose("train", overrides=combination, return_hydra_config=True)
+                combination_cfg = compose_combination(combination, composed)
                 env, eval_env, _ = build(validate(combination_cfg))
                 env.close()
                 eval_env.close()
+    return cfg
+
+
+def group_overrides(overrides: list[str]) -> list[str]:
+    """The overrides that choose config-group options (``algo=cmaes``, ``hydra/launcher=joblib``)."""
+    groups = config_groups()
+    parsed = OverridesParser.create().parse_overrides(overrides)
+    keys = [override.key_or_group for override in parsed]
+    return [text for text, key in zip(overrides, keys, strict=True) if key in groups or "/" in key]
+
+
+def compose_combination(combination: list[str], composed: dict[tuple, DictConfig]) -> DictConfig:
+    """The config of one combination of a sweep, without composing it anew for every seed.
+
+    Hydra composes the group options' defaults, then sets the other keys in order. The options are
+    composed once per choice of them (``composed`` keeps each), and the keys are set on a copy
+    with Hydra's own code. (Only the settings are checked this way: the copy's ``hydra`` node
+    keeps the composed combination's job name and run dir.)
+    """
+    groups = group_overrides(combination)
+    if tuple(groups) not in composed:
+        composed[tuple(groups)] = compose("train", overrides=groups, return_hydra_config=True)
+    cfg = copy.deepcopy(composed[tuple(groups)])
+    keys = [text for text in combination if text not in groups]
+    ConfigLoaderImpl._apply_overrides_to_config(OverridesParser.create().parse_overrides(keys), cfg)
     return cfg
 
 
@@ -333,7 +358,11 @@ def parse_command_line(argv: list[str]):
         fail(f"{message} (usage: python train.py [-m] [key=value ...]; python train.py --help lists them)")
 
     parser.error = one_line_error
-    return parser.parse_args(argv)
+    args = parser.parse_args(argv)
+    commands = args.run + (args.cfg is not None) + args.multirun + args.shell_completion + (args.info is not None)
+    if commands > 1:  # Hydra raises a ValueError for it, after composing
+        one_line_error("only one of --run, --multirun (-m), --cfg, --info and --shell-completion can be given")
+    return args
 
 
 def normalise_command_line(argv: list[str]) -> list[str]:

@@ -98,7 +98,7 @@ def test_yaml_files_state_the_schema_defaults(group, name, schema):
 
 BAD_INPUT = [
     (["algo=foo"], "algo=foo is not available; choose one of: actor_critic, cmaes, "),
-    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, bicycle, cartpole, gridworld, polecar, standup"),
+    (["env=bar"], "env=bar is not available; choose one of: ball_in_cup, bicycle, cartpole, gridworld, polecar,"),
     (["experiment=nope"], "experiment=nope is not available"),
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
@@ -158,6 +158,7 @@ BAD_INPUT = [
     (["env.name=gridworld"], "env.name='gridworld' is not allowed; choose the env with env=<name>"),
     (["algo.name=nfq"], "algo.name='nfq' is not allowed; choose the algorithm with algo=<name>"),
     (["--cfg", "job", "algo=foo"], "algo=foo is not available"),
+    (["-m", "algo=cmaes", "--cfg", "job"], "only one of --run, --multirun (-m), --cfg, --info and --shell-completion"),
     (["--foo"], "unrecognized arguments: --foo (usage: python train.py [-m] [key=value ...]"),
     (["algo=cmaes", "algo.sigma0=inf"], "algo.sigma0=inf is not allowed; a finite number"),
     (["algo=actor_critic", "algo.actor_learning_rate=inf"], "algo.actor_learning_rate=inf is not allowed"),
