@@ -153,13 +153,17 @@ class Trainer:
         config, progress = self.config, self.progress
         if progress.episodes >= config.max_episodes:
             return True
-        solved, converged = progress.episodes_to_solve is not None, progress.episodes_to_converge is not None
-        stops = [(config.stop_when_solved, solved), (config.stop_when_converged, converged)]
-        return any(wanted for wanted, _ in stops) and all(held for wanted, held in stops if wanted)
+        if not (config.stop_when_solved or config.stop_when_converged):
+            return False
+        solved = not config.stop_when_solved or progress.episodes_to_solve is not None
+        converged = not config.stop_when_converged or progress.episodes_to_converge is not None
+        return solved and converged
 
     def _test_convergence(self, episodes: list[tuple[float, int]], metrics: dict[str, float]) -> None:
         """Set ``episodes_to_converge`` the first time the learner's convergence test fires."""
         config, progress = self.config, self.progress
+        if progress.episodes_to_converge is not None:
+            return
         if config.convergence_test == "return_change":
             value = float(np.mean([episode_return for episode_return, _ in episodes]))
         elif config.convergence_test in metrics:
@@ -169,10 +173,7 @@ class Trainer:
             allowed = f"return_change, or one of the metrics this learner logs: {', '.join(logged) or 'none'}"
             raise ConfigError("trainer.convergence_test", config.convergence_test, allowed)
         window = config.convergence_window
-        progress.convergence_values = [*progress.convergence_values, value][-2 * window :]
-        if progress.episodes_to_converge is not None:
-            return
-        values = progress.convergence_values
+        progress.convergence_values = values = [*progress.convergence_values, value][-2 * window :]
         if config.convergence_test == "return_change":
             if len(values) < 2 * window:
                 return
