@@ -371,3 +371,28 @@ def test_sweep_presets_keep_their_fixed_sweep_dir(preset, sweep_dir):
         hydra_cfg = compose("train", overrides=[preset], return_hydra_config=True).hydra
     assert hydra_cfg.sweep.dir == sweep_dir
     assert hydra_cfg.sweeper.params  # a sweep, which takes -m on the command line (Hydra 1.4 refuses hydra.mode)
+
+
+@pytest.mark.parametrize(
+    "combination",
+    [
+        ["experiment=bocsi_csato", "bocsi_csato=ql", "env=polecar", "seed=1003"],
+        ["algo=cmaes", "algo.sigma0=0.25", "trainer.max_episodes=7", "seed=2"],
+        ["algo=nfqca", "algo.critic_hidden=[8,4]", "env.task=swingup", "hydra/launcher=joblib"],
+        ["experiment=nfq_swingup", "trainer.eval_success_threshold=0.8"],
+    ],
+)
+def test_a_sweeps_combination_set_on_a_composed_copy_is_the_config_compose_gives(combination):
+    from rlcore.cli import compose_combination
+
+    register_schemas()
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        composed: dict = {}
+        fast = compose_combination(combination, composed)
+        again = compose_combination(combination, composed)  # from the kept composition
+        full = compose("train", overrides=combination, return_hydra_config=True)
+    settings = [OmegaConf.to_container(cfg, resolve=False) for cfg in (fast, again, full)]
+    for setting in settings:
+        setting.pop("hydra")
+    assert settings[0] == settings[1] == settings[2]
+    assert len(composed) == 1
