@@ -396,3 +396,39 @@ def test_a_sweeps_combination_set_on_a_composed_copy_is_the_config_compose_gives
         setting.pop("hydra")
     assert settings[0] == settings[1] == settings[2]
     assert len(composed) == 1
+
+
+HUGE = 10**30  # beyond every integer type numpy and torch take
+
+
+@pytest.mark.parametrize("algo", sorted(ALGORITHMS))
+def test_every_integer_key_set_huge_is_refused_in_one_line_or_builds(algo):
+    """Sizes, counts and seeds far beyond the machine are refused before anything is allocated
+    (a huge budget or epoch count is valid: it builds, and would run for ever)."""
+    from rlcore.cli import compose_combination
+    from rlcore.errors import BadInput
+
+    from .test_resume import RESUME_SETTINGS
+
+    register_schemas()
+    outcomes = {}
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+        composed: dict = {}
+        for group, schema in (("algo", ALGORITHMS[algo][1]), ("trainer", TrainerConfig)):
+            for field in dataclasses.fields(schema):
+                if field.type not in ("int", int):
+                    continue
+                override = f"{group}.{field.name}={HUGE}"
+                try:
+                    env, eval_env, _ = build(
+                        validate(compose_combination([*RESUME_SETTINGS[algo], override], composed))
+                    )
+                except BadInput as error:
+                    assert "\n" not in str(error)
+                    outcomes[override] = "refused"
+                else:
+                    env.close()
+                    eval_env.close()
+                    outcomes[override] = "builds"
+    assert outcomes  # every learner has integer keys, the trainer's at least
+    assert outcomes["trainer.torch_threads=" + str(HUGE)] == "refused"

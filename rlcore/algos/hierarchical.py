@@ -241,7 +241,7 @@ class Hierarchical(StepLearner):
         """A new episode: replay the last one's sub-goals backwards; the first ``act`` chooses a sub-goal.
 
         A training episode among the first ``demonstration_trials`` follows the demonstration."""
-        for _ in range(self.config.replay_sweeps):
+        for _ in range(self.config.replay_sweeps if self.transitions else 0):
             for transition in reversed(self.transitions):
                 self.q_update(*transition)
         self.transitions = []
