@@ -84,7 +84,8 @@ def markdown(rows: list[dict], pairs: list[dict], title: str, meta: dict, unfini
     lines = [
         f"# {title}",
         "",
-        f"commit {meta['commit']}, {meta['machine']}, {meta['date']}; {sum(r['runs'] for r in rows)} finished runs"
+        f"runs at commit {', '.join(meta['run_commits'])}; aggregated at commit {meta['commit']}, {meta['machine']}, "
+        f"{meta['date']}; {sum(r['runs'] for r in rows)} finished runs"
         + (f", {unfinished} unfinished (not counted)" if unfinished else ""),
         "",
         "| method | runs | failure rate [95% CI] | IQM (failures at budget) [95% CI] | median episodes to solve "
@@ -168,7 +169,7 @@ def main() -> None:
 
     out = args.out or args.dirs[0]
     out.mkdir(parents=True, exist_ok=True)
-    meta = provenance()
+    meta = {**provenance(), "run_commits": sorted({str(r.summary.get("commit")) for r in finished})}
     unfinished = len(records) - len(finished)
     results = {**meta, "metric": args.metric, "unfinished_runs": unfinished, "methods": rows, "differences": pairs}
     stem = "results" if args.metric == "episodes_to_solve" else f"results_{args.metric}"
