@@ -114,10 +114,11 @@ def storage(sweep: Path) -> str:
 def test_the_papers_variants_through_the_bocsi_csato_preset_and_aggregate(tmp_path):
     sweep = tmp_path / "sweep"
     budget = ["trainer.max_episodes=20", "trainer.eval_episodes=1", f"hydra.sweep.dir={sweep}"]
-    train_multirun(sweep, "-m", "experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "seed=1000,1001", *budget)
+    overrides = ["experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "env=polecar", "seed=1000,1001"]
+    train_multirun(sweep, "-m", *overrides, *budget)
     jobs = job_dirs(sweep)
-    names = [f"bocsi_csato={m},seed={s}" for m in ("ng_gaussian", "vp_plain") for s in (1000, 1001)]
-    assert [",".join(j.name.split(",")[:2]) for j in jobs] == names
+    names = [f"bocsi_csato={m},env=polecar,seed={s}" for m in ("ng_gaussian", "vp_plain") for s in (1000, 1001)]
+    assert [",".join(j.name.split(",")[:3]) for j in jobs] == names
     for job in jobs:
         config = yaml.safe_load((job / ".hydra" / "config.yaml").read_text())
         expected = ("reinforce", "plain") if "vp_plain" in job.name else ("npg", "normalised")
