@@ -325,12 +325,17 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
     return cfg
 
 
-def group_overrides(overrides: list[str]) -> list[str]:
-    """The overrides that choose config-group options (``algo=cmaes``, ``hydra/launcher=joblib``)."""
+def split_group_overrides(overrides: list[str]) -> tuple[list[str], list]:
+    """The overrides that choose config-group options (``algo=cmaes``, ``hydra/launcher=joblib``),
+    and the others, parsed."""
     groups = config_groups()
-    parsed = OverridesParser.create().parse_overrides(overrides)
-    keys = [override.key_or_group for override in parsed]
-    return [text for text, key in zip(overrides, keys, strict=True) if key in groups or "/" in key]
+    chosen, keys = [], []
+    for text, override in zip(overrides, OverridesParser.create().parse_overrides(overrides), strict=True):
+        if override.key_or_group in groups or "/" in override.key_or_group:
+            chosen.append(text)
+        else:
+            keys.append(override)
+    return chosen, keys
 
 
 def compose_combination(combination: list[str], composed: dict[tuple, DictConfig]) -> DictConfig:
@@ -341,12 +346,11 @@ def compose_combination(combination: list[str], composed: dict[tuple, DictConfig
     with Hydra's own code. (Only the settings are checked this way: the copy's ``hydra`` node
     keeps the composed combination's job name and run dir.)
     """
-    groups = group_overrides(combination)
+    groups, keys = split_group_overrides(combination)
     if tuple(groups) not in composed:
         composed[tuple(groups)] = compose("train", overrides=groups, return_hydra_config=True)
     cfg = copy.deepcopy(composed[tuple(groups)])
-    keys = [text for text in combination if text not in groups]
-    ConfigLoaderImpl._apply_overrides_to_config(OverridesParser.create().parse_overrides(keys), cfg)
+    ConfigLoaderImpl._apply_overrides_to_config(keys, cfg)
     return cfg
 
 

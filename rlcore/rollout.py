@@ -225,8 +225,8 @@ class Rollouts:
         if workers > 1 and multiprocessing.parent_process() is not None:
             log.info(f"rollouts run in this process: it is a pool's worker itself (rollout_workers={workers} unused)")
             self.workers = 1
-        elif workers > len(os.sched_getaffinity(0)):
-            self.workers = len(os.sched_getaffinity(0))
+        elif workers > (cpus := len(os.sched_getaffinity(0))):
+            self.workers = cpus
             log.info(f"rollouts run on {self.workers} processes, one per CPU (rollout_workers={workers})")
 
     @property

@@ -35,38 +35,34 @@ def iqm(values: Sequence[float], axis: int = -1) -> float | np.ndarray:
 def iqm_interval(strata: Sequence[Sequence[float]], seed: int = 0) -> tuple[float, float] | None:
     """The stratified percentile bootstrap interval of the IQM of the pooled ``strata``; None where
     a stratum has fewer than 2 runs."""
-    samples = [np.asarray(stratum, dtype=float) for stratum in strata]
-    if min(len(sample) for sample in samples) < 2:
-        return None
-    if all(np.ptp(sample) == 0 for sample in samples):
-        value = float(iqm(np.concatenate(samples)))  # every resample is the same
-        return value, value
 
     def pooled_iqm(*resampled, axis=-1):
         return iqm(np.concatenate(resampled, axis=axis), axis=axis)
 
-    result = stats.bootstrap(
-        samples, pooled_iqm, n_resamples=RESAMPLES, confidence_level=CONFIDENCE, method="percentile",
-        vectorized=True, rng=np.random.default_rng(seed),
-    )  # fmt: skip
-    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+    return _bootstrap_interval(strata, pooled_iqm, seed)
 
 
 def iqm_difference_interval(a: Sequence[float], b: Sequence[float], seed: int = 0) -> tuple[float, float] | None:
     """The percentile bootstrap interval of IQM(a) - IQM(b), each method's runs resampled on their
     own; None where either has fewer than 2 runs."""
-    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
-    if min(len(a), len(b)) < 2:
-        return None
-    if np.ptp(a) == 0 and np.ptp(b) == 0:
-        value = float(iqm(a) - iqm(b))
-        return value, value
 
     def difference(x, y, axis=-1):
         return iqm(x, axis=axis) - iqm(y, axis=axis)
 
+    return _bootstrap_interval([a, b], difference, seed)
+
+
+def _bootstrap_interval(samples: Sequence[Sequence[float]], statistic, seed: int) -> tuple[float, float] | None:
+    """The percentile bootstrap interval of ``statistic(*samples, axis=-1)``, each sample
+    resampled on its own; None where one has fewer than 2 runs."""
+    samples = [np.asarray(sample, dtype=float) for sample in samples]
+    if min(len(sample) for sample in samples) < 2:
+        return None
+    if all(np.ptp(sample) == 0 for sample in samples):
+        value = float(statistic(*samples))  # every resample is the same
+        return value, value
     result = stats.bootstrap(
-        (a, b), difference, n_resamples=RESAMPLES, confidence_level=CONFIDENCE, method="percentile",
+        samples, statistic, n_resamples=RESAMPLES, confidence_level=CONFIDENCE, method="percentile",
         vectorized=True, rng=np.random.default_rng(seed),
     )  # fmt: skip
     return float(result.confidence_interval.low), float(result.confidence_interval.high)
