@@ -35,7 +35,7 @@ from omegaconf import DictConfig, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 import rlcore.configs
-from rlcore.config import register_schemas, validate
+from rlcore.config import Experiment, register_schemas, validate
 from rlcore.errors import BadInput, ConfigError, TrainingDiverged, UnknownKeyError
 from rlcore.run import build, run_seeds
 
@@ -310,19 +310,25 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
                     f"this config declares a sweep (hydra.sweeper.params: {', '.join(declared)}); "
                     f"run it with -m: python train.py -m {' '.join(overrides)}"
                 )
-            validate(cfg)  # the settings first: a run dir is named after some of them
+            experiment = validate(cfg)  # the settings first: a run dir is named after some of them
             check_output_dir(cfg, multirun)
-            if multirun:
-                check_optuna_settings(cfg)
-            combinations = sweep_combinations(declared | swept, fixed) if multirun else [first]
+            if not multirun:
+                check_builds(experiment)
+                return cfg
+            check_optuna_settings(cfg)
         composed: dict[tuple, DictConfig] = {}
-        for combination in combinations:
+        for combination in sweep_combinations(declared | swept, fixed):
             with one_line_errors(combination):
-                combination_cfg = compose_combination(combination, composed)
-                env, eval_env, _ = build(validate(combination_cfg))
-                env.close()
-                eval_env.close()
+                check_builds(validate(compose_combination(combination, composed)))
     return cfg
+
+
+def check_builds(experiment: Experiment) -> None:
+    """Build the experiment's envs and learner (a learner that does not fit its env raises
+    ConfigError), and close the envs."""
+    env, eval_env, _ = build(experiment)
+    env.close()
+    eval_env.close()
 
 
 def split_group_overrides(overrides: list[str]) -> tuple[list[str], list]:

@@ -4,6 +4,7 @@ line and keeps what was there; none ends in a traceback."""
 from __future__ import annotations
 
 import errno
+import shutil
 import subprocess
 import sys
 import time
@@ -28,10 +29,18 @@ def one_error_line(result: subprocess.CompletedProcess) -> str:
     return lines[0]
 
 
-@pytest.fixture
-def finished_run(run_dir):
-    """A short finished run: its summary, then the same dir ready to be started again."""
+@pytest.fixture(scope="module")
+def finished_template(tmp_path_factory) -> Path:
+    """One short finished run per test process, for the tests to damage copies of."""
+    run_dir = tmp_path_factory.mktemp("finished") / "run"
     train(run_dir, *SHORT)
+    return run_dir
+
+
+@pytest.fixture
+def finished_run(finished_template, run_dir):
+    """A short finished run of its own: its summary, then the dir ready to be started again."""
+    shutil.copytree(finished_template, run_dir)
     return run_dir, read_summary(run_dir)
 
 

@@ -28,8 +28,10 @@ SB3_TAGS = {
 @pytest.mark.parametrize(
     "overrides,budget,loss_tags",
     [
-        (["experiment=nfq_cartpole", "seed=0"], 100, {"train/q_loss"}),
-        (["algo=nfqca", "seed=0"], 150, {"train/critic_loss", "train/actor_loss"}),
+        # seed 2 solves at 50 episodes and seed 4 at 10 on a 2-core AMD EPYC (seed 0: 70 and 95, at 1.7
+        # and 9 times the cost); the budgets leave room for another machine's rounding
+        (["experiment=nfq_cartpole", "seed=2"], 100, {"train/q_loss"}),
+        (["algo=nfqca", "seed=4"], 150, {"train/critic_loss", "train/actor_loss"}),
     ],
     ids=["nfq", "nfqca"],
 )

@@ -31,9 +31,12 @@ RESULT_KEYS = ["episodes_to_solve", "total_episodes", "total_steps", "iterations
 
 
 def scalars(run_dir: Path) -> dict[str, list[tuple[int, float]]]:
+    """Each tag's (step, value) pairs in the order of the steps. The accumulator reads a resumed
+    run's event files in the order of their names, and two writers that one process opens within
+    the same second differ only in a counter, which sorts as text ("10" before "9")."""
     accumulator = EventAccumulator(str(run_dir))
     accumulator.Reload()
-    return {tag: [(e.step, e.value) for e in accumulator.Scalars(tag)] for tag in accumulator.Tags()["scalars"]}
+    return {tag: sorted((e.step, e.value) for e in accumulator.Scalars(tag)) for tag in accumulator.Tags()["scalars"]}
 
 
 def iterations_in_checkpoint(run_dir: Path) -> int:
