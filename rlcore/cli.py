@@ -23,15 +23,17 @@ from pathlib import Path
 
 import hydra
 from hydra import compose, initialize_config_dir
+from hydra._internal.callbacks import Callbacks
 from hydra._internal.config_loader_impl import ConfigLoaderImpl
-from hydra._internal.utils import get_args_parser
+from hydra._internal.utils import create_config_search_path, get_args_parser
+from hydra.core import utils as hydra_utils
 from hydra.core.global_hydra import GlobalHydra
 from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import IntervalSweep, RangeSweep
 from hydra.errors import HydraException, MissingConfigException
-from hydra.types import RunMode
-from omegaconf import DictConfig, OmegaConf
+from hydra.types import HydraContext, RunMode
+from omegaconf import DictConfig, OmegaConf, read_write
 from omegaconf.errors import OmegaConfBaseException
 
 import rlcore.configs
@@ -40,6 +42,7 @@ from rlcore.errors import BadInput, ConfigError, TrainingDiverged, UnknownKeyErr
 from rlcore.run import build, run_seeds
 
 CONFIG_DIR = Path(rlcore.configs.__file__).resolve().parent
+CONFIG_NAME = "train"  # configs/train.yaml, the primary config
 EXIT_BAD_INPUT = 2
 EXIT_DIVERGED = 3
 EXIT_FAILED = 1
@@ -121,7 +124,7 @@ def groups_help() -> str:
 def _keys(group: str, overrides: list[str]) -> str:
     """The keys a group (or, for ``group=""``, the top level) accepts."""
     keep = [o for o in overrides if o.split("=")[0] in config_groups()]
-    cfg = compose("train", overrides=keep)
+    cfg = compose(CONFIG_NAME, overrides=keep)
     node = cfg[group] if group else cfg
     return ", ".join(key for key in node if key not in ("name", "id"))
 
@@ -164,7 +167,7 @@ def check_group_choices(overrides: list[str]) -> None:
 def _into_a_list(overrides: list[str]) -> str | None:
     """The override whose key goes into a list by a name (``algo.critic_hidden.foo=1``), if any."""
     keep = [o for o in overrides if o.split("=")[0] in config_groups()]
-    cfg = compose("train", overrides=keep)
+    cfg = compose(CONFIG_NAME, overrides=keep)
     for text in overrides:
         parts = text.split("=", 1)[0].lstrip("+~").split(".")
         for depth in range(1, len(parts)):
@@ -303,7 +306,7 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
         )
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
         with one_line_errors(first):
-            cfg = compose("train", overrides=first, return_hydra_config=True)
+            cfg = compose(CONFIG_NAME, overrides=first, return_hydra_config=True)
             declared = sweeper_params(cfg.hydra)
             if declared and not multirun:
                 raise BadInput(
@@ -354,7 +357,7 @@ def compose_combination(combination: list[str], composed: dict[tuple, DictConfig
     """
     groups, keys = split_group_overrides(combination)
     if tuple(groups) not in composed:
-        composed[tuple(groups)] = compose("train", overrides=groups, return_hydra_config=True)
+        composed[tuple(groups)] = compose(CONFIG_NAME, overrides=groups, return_hydra_config=True)
     cfg = copy.deepcopy(composed[tuple(groups)])
     ConfigLoaderImpl._apply_overrides_to_config(keys, cfg)
     return cfg
@@ -394,17 +397,45 @@ def normalise_command_line(argv: list[str]) -> list[str]:
     return flags + rest
 
 
-def preflight(argv: list[str]) -> None:
-    """Exit with status 2 and one line on stderr if the command line's config is not valid."""
+def preflight(argv: list[str]) -> DictConfig | None:
+    """Exit with status 2 and one line on stderr if the command line's config is not valid.
+
+    Returns the checked config (with its ``hydra`` node) of a plain single run, which can start
+    from it at once, and None for what ``hydra.main`` does itself (a multirun, ``--cfg``, ``--info``,
+    the help texts, another config path or name)."""
     register_schemas()
     args = parse_command_line(argv)
     if args.help or args.hydra_help or args.shell_completion:
-        return
+        return None
     try:
         cfg = check(args.overrides, args.multirun)
     except BadInput as error:
         fail(str(error))
     make_storage_dir(cfg.hydra)
+    hydra_only = (args.cfg, args.info, args.config_path, args.config_name, args.config_dir, args.experimental_rerun)
+    return None if args.multirun or any(value is not None for value in hydra_only) else cfg
+
+
+def run_single(cfg: DictConfig) -> None:
+    """A single run from the preflight's config, as ``hydra.main`` runs one (Hydra's ``run_job``:
+    the run dir, ``.hydra/``, the job's logging, callbacks), without composing the config twice
+    more (once to read ``hydra.mode``, once to run: about 0.7 s of a run's start)."""
+    with read_write(cfg.hydra):
+        cfg.hydra.mode = RunMode.RUN
+        cfg.hydra.overrides.hydra.append("hydra.mode=RUN")  # as hydra.main records it in hydra.yaml
+    hydra_utils.configure_log(cfg.hydra.hydra_logging, cfg.hydra.verbose)
+    callbacks = Callbacks(cfg)
+    callbacks.on_run_start(config=cfg, config_name=CONFIG_NAME)
+    loader = ConfigLoaderImpl(config_search_path=create_config_search_path(str(CONFIG_DIR)))
+    job = hydra_utils.run_job(
+        hydra_context=HydraContext(config_loader=loader, callbacks=callbacks),
+        task_function=hydra_job,
+        config=cfg,
+        job_dir_key="hydra.run.dir",
+        job_subdir_key=None,
+    )
+    callbacks.on_run_end(config=cfg, config_name=CONFIG_NAME, job_return=job)
+    _ = job.return_value  # raises what the job raised, as hydra.main does
 
 
 class JobFailed(Exception):
@@ -468,6 +499,9 @@ def main() -> None:
     """``rlcore-train [-m] [key=value ...]``: check the command line, then let Hydra run it."""
     signal.signal(signal.SIGTERM, interrupt)
     sys.argv[1:] = normalise_command_line(sys.argv[1:])
-    preflight(sys.argv[1:])
+    cfg = preflight(sys.argv[1:])
+    if cfg is not None:
+        run_single(cfg)
+        return
     OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
-    hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name="train")(hydra_job)()
+    hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name=CONFIG_NAME)(hydra_job)()
