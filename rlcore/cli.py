@@ -419,7 +419,7 @@ def preflight(argv: list[str]) -> DictConfig | None:
 def run_single(cfg: DictConfig) -> None:
     """A single run from the preflight's config, as ``hydra.main`` runs one (Hydra's ``run_job``:
     the run dir, ``.hydra/``, the job's logging, callbacks), without composing the config twice
-    more (once to read ``hydra.mode``, once to run: about 0.7 s of a run's start)."""
+    more (once to read ``hydra.mode``, once to run; benchmarks/startup.md)."""
     with read_write(cfg.hydra):
         cfg.hydra.mode = RunMode.RUN
         cfg.hydra.overrides.hydra.append("hydra.mode=RUN")  # as hydra.main records it in hydra.yaml
