@@ -12,6 +12,48 @@ from collections.abc import Callable, Iterable
 import torch
 
 
+class FlatRprop:
+    """Rprop without weight backtracking (Riedmiller & Braun 1993; ``torch.optim.Rprop``'s update,
+    element for element, with its defaults), on all parameters as one vector.
+
+    Per weight w with gradient g and the previous epoch's (possibly zeroed) gradient g':
+      step <- clamp(step * (1.2 if g g' > 0, 0.5 if g g' < 0, else 1), 1e-6, 50),   step_0 = 0.01
+      g    <- 0 where g g' < 0;   w <- w - sign(g) * step;   g' <- g
+
+    ``torch.optim.Rprop`` runs about 15 operations per parameter tensor, some of them masked
+    assignments; this runs them once for the whole network, which makes an NFQ epoch on a small
+    data set about twice as fast. The weights come out bit for bit the same
+    (``tests/test_fitting.py``).
+    """
+
+    def __init__(self, parameters: Iterable[torch.nn.Parameter], lr: float = 0.01):
+        self.parameters = list(parameters)
+        self.sizes = [p.numel() for p in self.parameters]
+        total = sum(self.sizes)
+        self.previous_gradient = torch.zeros(total)
+        self.step_size = torch.full((total,), lr)
+
+    def zero_grad(self) -> None:
+        for parameter in self.parameters:
+            parameter.grad = None
+
+    def step(self) -> None:
+        gradients = [p.grad for p in self.parameters]
+        if any(g is None for g in gradients):
+            raise RuntimeError("FlatRprop: a parameter got no gradient from the loss")
+        gradient = torch.cat([g.reshape(-1) for g in gradients])
+        agreement = (gradient * self.previous_gradient).sign()
+        unchanged = torch.where(agreement == 0, 1.0, agreement)  # a NaN stays NaN, as in torch's Rprop
+        factor = torch.where(agreement > 0, 1.2, torch.where(agreement < 0, 0.5, unchanged))
+        self.step_size.mul_(factor).clamp_(1e-6, 50)
+        gradient = torch.where(factor == 0.5, 0.0, gradient)
+        update = gradient.sign() * self.step_size
+        with torch.no_grad():
+            for parameter, change in zip(self.parameters, update.split(self.sizes), strict=True):
+                parameter.sub_(change.view_as(parameter))
+        self.previous_gradient = gradient
+
+
 def minimise_rprop(
     loss_fn: Callable[[], torch.Tensor],
     parameters: Iterable[torch.nn.Parameter],
@@ -24,14 +66,14 @@ def minimise_rprop(
     Returns the last loss and the number of epochs run. A non-finite loss ends the fit at once
     and is returned as it is, for the caller to report.
     """
-    optimizer = torch.optim.Rprop(parameters)
+    optimizer = FlatRprop(parameters)
     best = float("inf")
     epochs_without_improvement = 0
     loss_value = float("nan")
     epochs = 0
     while epochs < max_epochs:
         epochs += 1
-        optimizer.zero_grad(set_to_none=True)
+        optimizer.zero_grad()
         loss = loss_fn()
         loss_value = float(loss.detach())
         if loss_value != loss_value or loss_value in (float("inf"), float("-inf")):

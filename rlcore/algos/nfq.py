@@ -90,15 +90,18 @@ class NFQ(StepLearner):
     def update(self) -> dict[str, float]:
         config, gamma = self.config, self.config.gamma
         batch = self.buffer.tensors(config.fit_transitions, self.rng)
-        obs, actions = batch["obs"], batch["actions"].unsqueeze(1)
-        self.q[0].fit(obs)
+        actions = batch["actions"].unsqueeze(1)
+        standardize, q_network = self.q
+        standardize.fit(batch["obs"])
+        with torch.no_grad():
+            inputs = standardize(batch["obs"])  # the same every epoch: scaled once per update
         for _ in range(config.q_iterations):
             with torch.no_grad():
                 next_value = self.q(batch["next_obs"]).max(dim=1).values
                 targets = (1 - gamma) * batch["rewards"] + gamma * (1 - batch["terminated"]) * next_value
 
             def td_loss(targets=targets) -> torch.Tensor:
-                return nn.functional.mse_loss(self.q(obs).gather(1, actions).squeeze(1), targets)
+                return nn.functional.mse_loss(q_network(inputs).gather(1, actions).squeeze(1), targets)
 
             loss, epochs = minimise_rprop(
                 td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
