@@ -49,9 +49,8 @@ def test_a_run_that_stops_when_converged_ends_there_and_a_test_that_never_fires_
 
 
 def test_return_change_fires_once_two_windows_of_training_returns_agree(run_dir):
-    # CMA-ES balances the pole: its population's returns settle at the 1000-step limit. Seed 2
-    # converges after 184 episodes (seeds 0-6: 184-344), at about half the steps of seed 0.
-    converging = ["algo=cmaes", "seed=2", "trainer.max_episodes=600", "trainer.stop_when_converged=true",
+    # CMA-ES balances the pole: its population's returns settle at the 1000-step limit
+    converging = ["algo=cmaes", "trainer.max_episodes=600", "trainer.stop_when_converged=true",
                   "trainer.convergence_window=5", "trainer.convergence_threshold=0.02"]  # fmt: skip
     summary = train_in_process(run_dir, *converging)
     returns = logged(run_dir, "train/population_return_mean")
