@@ -38,7 +38,7 @@ bench: $(STAMP)
 	$(PYTHON) scripts/bench_env.py
 	$(PYTHON) scripts/bench_rollouts.py
 	$(PYTHON) scripts/bench_learning.py algo=nfqca
-	$(PYTHON) scripts/bench_learning.py experiment=nfq_cartpole
+	$(PYTHON) scripts/bench_learning.py experiment=nfq_cartpole --first-seed 1000 --seeds 10
 	for preset in nfqca_swingup nfq_swingup; do \
 		$(PYTHON) scripts/bench_learning.py experiment=$$preset --first-seed 1000 --seeds 10 || exit 1; \
 	done
