@@ -29,9 +29,9 @@ class FlatRprop:
     def __init__(self, parameters: Iterable[torch.nn.Parameter], lr: float = 0.01):
         self.parameters = list(parameters)
         self.sizes = [p.numel() for p in self.parameters]
-        total = sum(self.sizes)
-        self.previous_gradient = torch.zeros(total)
-        self.step_size = torch.full((total,), lr)
+        total, dtype = sum(self.sizes), self.parameters[0].dtype
+        self.previous_gradient = torch.zeros(total, dtype=dtype)
+        self.step_size = torch.full((total,), lr, dtype=dtype)
 
     def zero_grad(self) -> None:
         for parameter in self.parameters:

@@ -29,12 +29,13 @@ def test_flat_rprop_gives_torch_rprops_weights_bit_for_bit():
     reference = copy.deepcopy(net)
     initial_loss = loss(net).item()
     flat, torch_rprop = FlatRprop(net.parameters()), torch.optim.Rprop(reference.parameters())
-    for _ in range(200):  # long enough for steps to grow, shrink and reach their bounds' neighbourhood
+    for _ in range(200):
         for network, optimizer in ((net, flat), (reference, torch_rprop)):
             optimizer.zero_grad()
             loss(network).backward()
             optimizer.step()
     assert loss(net).item() < 0.5 * initial_loss  # the weights moved: the comparison is not of two untouched nets
+    assert flat.step_size.max() > 0.01 > flat.step_size.min()  # steps grew (1.2) and shrank (0.5) on the way
     for mine, theirs in zip(net.parameters(), reference.parameters(), strict=True):
         assert torch.equal(mine, theirs)
 
