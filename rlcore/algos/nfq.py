@@ -93,11 +93,11 @@ class NFQ(StepLearner):
         actions = batch["actions"].unsqueeze(1)
         standardize, q_network = self.q
         standardize.fit(batch["obs"])
-        with torch.no_grad():
-            inputs = standardize(batch["obs"])  # the same every epoch: scaled once per update
+        with torch.no_grad():  # the same in every iteration and epoch: scaled once per update
+            inputs, next_inputs = standardize(batch["obs"]), standardize(batch["next_obs"])
         for _ in range(config.q_iterations):
             with torch.no_grad():
-                next_value = self.q(batch["next_obs"]).max(dim=1).values
+                next_value = q_network(next_inputs).max(dim=1).values
                 targets = (1 - gamma) * batch["rewards"] + gamma * (1 - batch["terminated"]) * next_value
 
             def td_loss(targets=targets) -> torch.Tensor:
