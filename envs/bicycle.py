@@ -41,14 +41,19 @@ Failure (both papers): the bicycle has fallen when |omega| > pi/15 (12 degrees);
 terminates with reward -1.
 
 Tasks (``task=``):
-  * ``balance`` -- reward 0 at every step but the fall. Success: the episode reaches its time
-    limit without falling.
+  * ``balance`` -- reward ``lean_reward * ((omega / (pi/15))^2 - (omega' / (pi/15))^2)`` at every
+    step, omega and omega' the lean before and after it, and -1 for the fall. The lean term is
+    the reward of Lagoudakis & Parr's own simulator (``bicycle.c`` of their Matlab package:
+    ``sqr(old_omega*15/mypi) - sqr(omega*15/mypi)``); it pays for every step that brings the
+    bicycle closer to upright. ``lean_reward=0``: reward 0 until the fall. Success: the episode
+    reaches its time limit without falling.
   * ``goal`` -- the goal is 1 km away, a circle of 10 m radius (Randløv & Alstrøm); it lies to the
-    right of the start, at psi = pi/2 (the start of Lagoudakis & Parr's experiment). Reward
-    0.01 per metre the front tyre comes closer to the goal's centre (Lagoudakis & Parr's shaping,
-    a reward proportional to the change of the distance to the goal), -1 for the fall. Success:
-    reaching the goal at least once (Lagoudakis & Parr's ``bicycle_evalpol.m``: the episode rides
-    on after it, and a later fall does not undo the success).
+    right of the start, at psi = pi/2 (the start of Lagoudakis & Parr's experiment). Reward: the
+    lean term of ``balance`` plus ``progress_reward`` per metre the front tyre comes closer to the
+    goal's centre (Lagoudakis & Parr's shaping, a reward proportional to the change of the distance
+    to the goal), -1 for the fall. Success: reaching the goal at least once (Lagoudakis & Parr's
+    ``bicycle_evalpol.m``: the episode rides on after it, and a later fall does not undo the
+    success).
 
 Every episode starts upright and at rest (omega = theta = 0 and their derivatives), back tyre at
 the origin, heading along +y, the goal at (1000, 0). With ``start_spread`` (the training episodes
@@ -77,6 +82,7 @@ FALL_ANGLE = math.pi / 15
 HANDLEBAR_LIMIT = 80 * math.pi / 180
 GOAL = (1000.0, 0.0)
 GOAL_RADIUS = 10.0
+LEAN_REWARD = 1.0  # weight of the lean term (bicycle.c)
 PROGRESS_REWARD = 0.01  # per metre towards the goal
 FALL_REWARD = -1.0
 STRAIGHT_RADIUS = 1e8  # the turning radii when the handlebar is straight ("just a large number")
@@ -114,12 +120,19 @@ class BicycleEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, task: str = "balance", start_spread: tuple[float, ...] | None = None):
+    def __init__(
+        self,
+        task: str = "balance",
+        start_spread: tuple[float, ...] | None = None,
+        lean_reward: float = LEAN_REWARD,
+        progress_reward: float = PROGRESS_REWARD,
+    ):
         if task not in TASKS:
             raise ValueError(f"task={task!r} is not one of {list(TASKS)}")
         if start_spread is not None and (len(start_spread) != 5 or min(start_spread) < 0):
             raise ValueError(f"start_spread={list(start_spread)} must be 5 half-widths >= 0")
         self.task = task
+        self.lean_reward, self.progress_reward = lean_reward, progress_reward
         self.start_spread = None if start_spread is None else np.asarray(start_spread, dtype=np.float64)
         high = np.array([HANDLEBAR_LIMIT, np.inf, np.inf, np.inf, np.inf, math.pi])
         self.observation_space = gym.spaces.Box(-high, high, dtype=np.float64)
@@ -146,6 +159,7 @@ class BicycleEnv(gym.Env):
     def step(self, action):
         torque, displacement = ACTIONS[int(action)]
         displacement += float(self.np_random.uniform(-DISPLACEMENT_NOISE, DISPLACEMENT_NOISE))
+        lean_before = self.omega
         self._integrate(torque, displacement)
         new_distance = self._distance_to_goal()
         progress, self.distance = self.distance - new_distance, new_distance
@@ -153,10 +167,10 @@ class BicycleEnv(gym.Env):
         self.reached_goal = self.reached_goal or new_distance < GOAL_RADIUS
         if fallen:
             reward = FALL_REWARD
-        elif self.task == "goal":
-            reward = PROGRESS_REWARD * progress
         else:
-            reward = 0.0
+            reward = self.lean_reward * ((lean_before / FALL_ANGLE) ** 2 - (self.omega / FALL_ANGLE) ** 2)
+            if self.task == "goal":
+                reward += self.progress_reward * progress
         success = self.reached_goal if self.task == "goal" else not fallen
         return self._observation(), reward, fallen, False, {"is_success": success}
 

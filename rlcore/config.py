@@ -240,6 +240,8 @@ class BicycleConfig:
     task: str = "balance"
     actions: str = "discrete"
     max_episode_steps: int = 72000
+    lean_reward: float = bicycle.LEAN_REWARD
+    progress_reward: float = bicycle.PROGRESS_REWARD
     train_start_spread: list[float] = field(default_factory=list)
     train_max_episode_steps: int = 0
 
@@ -261,7 +263,12 @@ class BicycleConfig:
         )
 
     def make_kwargs(self, training: bool = False) -> dict[str, Any]:
-        kwargs: dict[str, Any] = {"task": self.task, "max_episode_steps": self.max_episode_steps}
+        kwargs: dict[str, Any] = {
+            "task": self.task,
+            "max_episode_steps": self.max_episode_steps,
+            "lean_reward": self.lean_reward,
+            "progress_reward": self.progress_reward,
+        }
         if training and self.train_start_spread:
             kwargs["start_spread"] = tuple(self.train_start_spread)
         if training and self.train_max_episode_steps:

@@ -1,4 +1,8 @@
-"""Why LSPI does not balance rlcore's bicycle: two measurements behind docs/bicycle.md.
+"""Why LSPI did not balance rlcore's bicycle without the lean reward: two measurements behind docs/bicycle.md.
+
+The batch here pays 0 until the fall (``lean_reward=0``), the reward the env had before it took
+Lagoudakis & Parr's lean reward from their simulator; with that reward LSPI balances
+(``experiment=lspi_bicycle``).
 
     python scripts/diagnose_bicycle.py [--seeds 3] [--gammas 0.8 0.9 0.95 0.98 0.99]
 
@@ -33,7 +37,8 @@ EPISODES, EPISODE_STEPS, TEST_STEPS = 5000, 20, 6000
 
 def random_batch(seed: int) -> tuple[np.ndarray, ...]:
     """(s, a, r, s', terminated) of the preset's random-action episodes."""
-    env, rng = BicycleEnv(task="balance", start_spread=START_SPREAD), np.random.default_rng(seed)
+    env = BicycleEnv(task="balance", start_spread=START_SPREAD, lean_reward=0.0)
+    rng = np.random.default_rng(seed)
     rows = []
     for episode in range(EPISODES):
         obs, _ = env.reset(seed=seed * EPISODES + episode)

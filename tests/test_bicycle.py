@@ -78,6 +78,28 @@ def test_the_goal_task_pays_for_progress_and_punishes_the_fall():
     assert terminated and reward == -1.0 and not info["is_success"]
 
 
+@pytest.mark.parametrize("task", ["balance", "goal"])
+def test_the_lean_reward_pays_for_a_lean_closer_to_upright(task):
+    """Lagoudakis & Parr's bicycle.c: (omega / (pi/15))^2 - (omega' / (pi/15))^2 per step."""
+    rewards = {}
+    for lean_rate in (-1.0, 1.0):  # righting itself, falling further
+        env = BicycleEnv(task=task)
+        env.reset(seed=0)
+        env.x_f, env.y_f, env.heading = L, 0.0, -math.pi / 2  # straight at the goal
+        env.distance, env.omega, env.omega_dot = env._distance_to_goal(), 0.1, lean_rate
+        lean_before = env.omega
+        _, rewards[lean_rate], terminated, _, _ = env.step(1)
+        assert not terminated
+        lean_reward = (lean_before / FALL_ANGLE) ** 2 - (env.omega / FALL_ANGLE) ** 2
+        progress = env.progress_reward * 10 / 3.6 * 0.01 if task == "goal" else 0.0
+        assert rewards[lean_rate] == pytest.approx(lean_reward + progress, rel=1e-4)
+    assert rewards[-1.0] > 0.01 > -0.01 > rewards[1.0]
+    env = BicycleEnv(task="balance", lean_reward=0.0)
+    env.reset(seed=0)
+    env.omega, env.omega_dot = 0.1, -1.0
+    assert env.step(1)[1] == 0.0
+
+
 def test_training_starts_are_spread_and_evaluation_starts_are_not():
     spread = (0.2, 1.0, 1.0, 3.0, math.pi)
     env = BicycleEnv(start_spread=spread)
@@ -128,6 +150,27 @@ def test_lspi_with_the_bicycle_features_reaches_the_lstdq_fixed_point_of_its_gre
         config.ridge,
     )
     np.testing.assert_allclose(refit.reshape(5, -1).T, learner.weights, atol=1e-6)
+
+
+def test_lspi_balances_the_bicycle_for_a_minute_from_random_episodes():
+    """Lagoudakis & Parr's set-up: 5000 random episodes of 20 steps from near upright, discount 0.8.
+
+    Without the lean reward (``lean_reward=0``) the same batch's greedy policy falls within 2 s."""
+    env = BicycleEnv(task="balance", start_spread=(0.02, 0.05, 0.02, 0.05, math.pi))
+    learner = LSPI(LSPIConfig(basis="bicycle", gamma=0.8, n_random_episodes=5000), env.observation_space,
+                   env.action_space, seed=0)  # fmt: skip
+    for episode in range(5000):
+        obs, _ = env.reset(seed=episode)
+        for _ in range(20):
+            action = learner.act(obs, explore=True)
+            next_obs, reward, terminated, _, _ = env.step(action)
+            learner.observe(obs, action, reward, next_obs, terminated)
+            if terminated:
+                break
+            obs = next_obs
+    learner.update()
+    steps, fell, _ = ride(BicycleEnv(), lambda obs: learner.act(obs, explore=False), seed=1000, max_steps=6000)
+    assert not fell, f"the greedy policy fell after {steps} steps"
 
 
 def test_the_bicycle_features_need_the_bicycles_observations():
