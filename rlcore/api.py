@@ -86,8 +86,9 @@ def load(run_dir: str | Path) -> GreedyPolicy:
     return GreedyPolicy(learner)
 
 
-def load_run(run_dir: Path) -> tuple[Experiment, Learner]:
+def load_run(run_dir: str | Path) -> tuple[Experiment, Learner]:
     """The validated experiment of a run and its learner, restored from ``checkpoint.pt``."""
+    run_dir = Path(run_dir)
     for needed in (".hydra/config.yaml", CHECKPOINT_FILE):
         if not (run_dir / needed).exists():
             raise BadInput(f"run_dir={run_dir} is not allowed; it has no {needed}")

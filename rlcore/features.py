@@ -128,28 +128,27 @@ class BicycleFeatures:
         states = np.asarray(states, dtype=np.float64)
         t, t_dot, w, w_dot, psi = (states[..., i] for i in (0, 1, 2, 3, 5))
         q = np.sign(psi) * np.pi - psi
-        return np.stack(
-            [
-                np.ones_like(w),
-                w,
-                w_dot,
-                w**2,
-                w_dot**2,
-                w * w_dot,
-                t,
-                t_dot,
-                t**2,
-                t_dot**2,
-                t * t_dot,
-                w * t,
-                w * t**2,
-                w**2 * t,
-                psi,
-                psi**2,
-                psi * t,
-                q,
-                q**2,
-                q * t,
-            ],
-            axis=-1,
-        )
+        terms = [
+            np.ones_like(w),
+            w,
+            w_dot,
+            w**2,
+            w_dot**2,
+            w * w_dot,
+            t,
+            t_dot,
+            t**2,
+            t_dot**2,
+            t * t_dot,
+            w * t,
+            w * t**2,
+            w**2 * t,
+            psi,
+            psi**2,
+            psi * t,
+            q,
+            q**2,
+            q * t,
+        ]
+        # one state: np.array of the 20 numbers, twice as fast as np.stack (a ride is 72000 of them)
+        return np.stack(terms, axis=-1) if states.ndim > 1 else np.array(terms)
