@@ -117,7 +117,7 @@ def test_train_then_load_replays_the_final_evaluation(overrides, tmp_path):
     assert "seed=2" in saved and not any(o.startswith("hydra.") for o in saved)
 
     policy = rlcore.load(result.run_dir)
-    experiment, _ = rlcore.api.load_run(result.run_dir)
+    experiment, _ = rlcore.api.load_run(str(result.run_dir))  # a str path as well as a Path
     returns = greedy_returns(policy, experiment, experiment.trainer.eval_episodes)
     assert np.mean(returns) == pytest.approx(result.summary["final_eval_return"], abs=1e-9)
 

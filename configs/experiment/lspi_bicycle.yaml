@@ -1,20 +1,22 @@
 # @package _global_
 # LSPI riding Randløv & Alstrøm's bicycle to a goal 1 km away, as Lagoudakis & Parr (2003) set it
-# up: 5000 short random-action episodes, their 20 basis functions per action, discount 0.8.
+# up: 5000 random-action episodes of 20 steps from near upright, their 20 basis functions per
+# action, the lean reward of their simulator. Chosen on the tuning seeds 0-9 (docs/bicycle.md):
+# discount 0.9 (the paper: 0.8) and 0.03 per metre towards the goal.
 # python train.py experiment=lspi_bicycle   (env.task=balance: balancing alone)
-# This does not reproduce the paper's result: see docs/bicycle.md.
 defaults:
   - override /env: bicycle
   - override /algo: lspi
 
 env:
   task: goal
-  train_start_spread: [0.2, 1.0, 1.0, 3.0, 3.14159]  # lean, its rate, handlebar, its rate, heading
-  train_max_episode_steps: 20                         # random episodes cut after 20 steps (0.2 s)
+  progress_reward: 0.03
+  train_start_spread: [0.02, 0.05, 0.02, 0.05, 3.14159]  # lean, its rate, handlebar, its rate, heading
+  train_max_episode_steps: 20                             # random episodes cut after 20 steps (0.2 s)
 
 algo:
   basis: bicycle
-  gamma: 0.8
+  gamma: 0.9
   n_random_episodes: 5000
   tolerance: 1.0e-5
 
