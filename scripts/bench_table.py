@@ -16,7 +16,7 @@ from rlcore.provenance import ROOT
 PAPERS = {
     "experiment=power_ball_in_cup": "Kober & Peters 2011: about 75 rollouts on the real robot",
     "experiment=power_ball_in_cup_noisy": "Kober & Peters 2011: about 75 rollouts on the real robot",
-    "experiment=lspi_bicycle": "Lagoudakis & Parr 2003: about 95% of rides reach the goal",
+    "experiment=lspi_bicycle": "Lagoudakis & Parr 2003: about 95% of rides reach the goal, about 70000 balancing steps",
     "experiment=hierarchical_standup": "Morimoto & Doya 2001: about 750 trials in simulation",
 }
 
@@ -33,11 +33,19 @@ def main() -> None:
         iqr = f"{q25:g}-{q75:g}" if solved else "-"
         first = result.get("first_seed", 0)
         preset = result["overrides"][0] if result["overrides"] else ""
+        paper = PAPERS.get(preset, "")
+        if "tests_per_seed" in result:  # bench_bicycle.py: the greedy policies' own test rides
+            successes = [success for run in result["runs"] for success in run["successes"]]
+            steps = [length for run in result["runs"] for length in run["steps"]]
+            paper = (
+                f"test rides: {sum(successes)}/{len(successes)} succeed, {sum(steps) / len(steps):.0f} "
+                f"balancing steps on average. {paper}"
+            )
         rows.append(
             f"| `{' '.join(result['overrides'])}` | {first}-{first + result['seeds'] - 1} "
             f"| {result['solved']}/{result['seeds']} "
             f"| {median} | {iqr} "
-            f"| {result['wall_time_s_median']:.1f} | {PAPERS.get(preset, '')} "
+            f"| {result['wall_time_s_median']:.1f} | {paper} "
             f"| {result['commit']} "
             f"| [details](benchmarks/{path.stem}.md) |"
         )
