@@ -28,6 +28,19 @@ def ride(env: gym.Env, policy, seed: int, max_steps: int) -> tuple[int, bool, bo
     return max_steps, False, info["is_success"]
 
 
+def observe_random_episodes(learner: LSPI, env: BicycleEnv, episodes: int) -> None:
+    """Let ``learner`` (before its update: acting at random) observe ``episodes`` of at most 20 steps."""
+    for episode in range(episodes):
+        obs, _ = env.reset(seed=episode)
+        for _ in range(20):
+            action = learner.act(obs, explore=True)
+            next_obs, reward, terminated, _, _ = env.step(action)
+            learner.observe(obs, action, reward, next_obs, terminated)
+            if terminated:
+                break
+            obs = next_obs
+
+
 @pytest.mark.parametrize("task", ["balance", "goal"])
 def test_the_bicycle_passes_gymnasiums_env_checker(task):
     check_env(BicycleEnv(task=task, start_spread=(0.1, 0.1, 0.1, 0.1, 1.0)), skip_render_check=True)
@@ -126,15 +139,7 @@ def test_lspi_with_the_bicycle_features_reaches_the_lstdq_fixed_point_of_its_gre
     env = BicycleEnv(task="goal", start_spread=(0.2, 1.0, 1.0, 3.0, math.pi))
     config = LSPIConfig(basis="bicycle", gamma=0.8, n_random_episodes=50, tolerance=1e-9, max_iterations=50)
     learner = LSPI(config, env.observation_space, env.action_space, seed=0)
-    for episode in range(50):
-        obs, _ = env.reset(seed=episode)
-        for _ in range(20):
-            action = learner.act(obs, explore=True)
-            next_obs, reward, terminated, _, _ = env.step(action)
-            learner.observe(obs, action, reward, next_obs, terminated)
-            if terminated:
-                break
-            obs = next_obs
+    observe_random_episodes(learner, env, 50)
     transitions = list(learner.transitions)
     losses = learner.update()
     assert losses["samples"] == len(transitions) and losses["policy_iterations"] < 50
@@ -159,18 +164,25 @@ def test_lspi_balances_the_bicycle_for_a_minute_from_random_episodes():
     env = BicycleEnv(task="balance", start_spread=(0.02, 0.05, 0.02, 0.05, math.pi))
     learner = LSPI(LSPIConfig(basis="bicycle", gamma=0.8, n_random_episodes=5000), env.observation_space,
                    env.action_space, seed=0)  # fmt: skip
-    for episode in range(5000):
-        obs, _ = env.reset(seed=episode)
-        for _ in range(20):
-            action = learner.act(obs, explore=True)
-            next_obs, reward, terminated, _, _ = env.step(action)
-            learner.observe(obs, action, reward, next_obs, terminated)
-            if terminated:
-                break
-            obs = next_obs
+    observe_random_episodes(learner, env, 5000)
     learner.update()
     steps, fell, _ = ride(BicycleEnv(), lambda obs: learner.act(obs, explore=False), seed=1000, max_steps=6000)
     assert not fell, f"the greedy policy fell after {steps} steps"
+
+
+def test_lspis_first_iteration_evaluates_the_uniformly_random_policy():
+    """At w = 0 every action ties: phi(s', pi(s')) is the mean over the 5 actions (ties broken at random)."""
+    env = BicycleEnv(task="goal", start_spread=(0.02, 0.05, 0.02, 0.05, math.pi))
+    config = LSPIConfig(basis="bicycle", gamma=0.9, n_random_episodes=30, max_iterations=1)
+    learner = LSPI(config, env.observation_space, env.action_space, seed=0)
+    observe_random_episodes(learner, env, 30)
+    obs, actions, rewards, next_obs, terminated = (np.array(c) for c in zip(*learner.transitions, strict=True))
+    learner.update()
+    features, next_features = learner.features(obs), learner.features(next_obs)
+    next_features[terminated] = 0.0
+    uniform = np.tile(next_features, 5) / 5
+    expected = lstdq(state_action_features(features, actions, 5), rewards, uniform, config.gamma, config.ridge)
+    np.testing.assert_allclose(learner.weights, expected.reshape(5, -1).T)
 
 
 def test_the_bicycle_features_need_the_bicycles_observations():

@@ -8,14 +8,18 @@ p.73; the RBF keys are then unused). The first ``n_random_episodes``
 training episodes act uniformly at random; the first ``update()`` after them runs policy
 iteration on that fixed batch of transitions (s, a, r, s')::
 
-    w = 0;  pi(s) = argmax_a w^T phi(s, a)
+    w = 0;  pi(s) = argmax_a w^T phi(s, a), ties shared equally
     repeat at most max_iterations times:
         A = sum phi(s, a) (phi(s, a) - gamma phi(s', pi(s')))^T + ridge * I     (phi(s', .) = 0 if s' terminal)
         b = sum phi(s, a) r
         w_new = A^-1 b                                                          (LSTDQ)
         stop when ||w_new - w|| < tolerance;  w = w_new
 
-and every later episode acts greedily, pi(s) = argmax_a w^T phi(s, a). Needs discrete actions
+and every later episode acts greedily, pi(s) = argmax_a w^T phi(s, a). Where actions tie,
+phi(s', pi(s')) is the mean of their features: the policy that breaks ties at random, as the
+authors' Matlab code does, in expectation. So the first iteration, at w = 0, evaluates the
+uniformly random policy, and its greedy policy is the paper's "first policy iteration" (on the
+bicycle: balancing, not yet riding to the goal; docs/bicycle.md). Needs discrete actions
 (``env.actions=discrete``). Episodes are counted from the transitions: one starts wherever an
 observation is not the previous transition's next observation.
 """
@@ -67,6 +71,14 @@ def state_action_features(state_features: np.ndarray, actions: np.ndarray, n_act
     features = np.zeros((n, n_actions, size))
     features[np.arange(n), actions] = state_features
     return features.reshape(n, -1)
+
+
+def greedy_features(state_features: np.ndarray, weights: np.ndarray, n_actions: int) -> np.ndarray:
+    """phi(s, pi(s)) of the greedy policy of ``weights``; where actions tie, the mean of theirs."""
+    q_values = state_features @ weights.reshape(n_actions, -1).T
+    best = q_values == q_values.max(axis=1, keepdims=True)
+    shares = best / best.sum(axis=1, keepdims=True)
+    return (shares[:, :, None] * state_features[:, None, :]).reshape(len(state_features), -1)
 
 
 def features_of(config: LSPIConfig, obs_dim: int) -> RBFFeatures | BicycleFeatures:
@@ -129,8 +141,7 @@ class LSPI(StepLearner):
         features = state_action_features(state_features, actions, self.n_actions)
         weights = np.zeros(self.features.size * self.n_actions)
         for iterations in range(1, config.max_iterations + 1):  # noqa: B007 (reported below)
-            next_actions = (next_state_features @ weights.reshape(self.n_actions, -1).T).argmax(axis=1)
-            next_features = state_action_features(next_state_features, next_actions, self.n_actions)
+            next_features = greedy_features(next_state_features, weights, self.n_actions)
             new_weights = lstdq(features, rewards, next_features, config.gamma, config.ridge)
             weight_change = float(np.linalg.norm(new_weights - weights))
             weights = new_weights
