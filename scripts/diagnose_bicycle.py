@@ -1,8 +1,7 @@
 """Why LSPI did not balance rlcore's bicycle without the lean reward: two measurements behind docs/bicycle.md.
 
-The batch here pays 0 until the fall (``lean_reward=0``), the reward the env had before it took
-Lagoudakis & Parr's lean reward from their simulator; with that reward LSPI balances
-(``experiment=lspi_bicycle``).
+The batch here pays 0 until the fall (``lean_reward=0``). With the lean reward of Lagoudakis &
+Parr's simulator, LSPI balances (``experiment=lspi_bicycle``).
 
     python scripts/diagnose_bicycle.py [--seeds 3] [--gammas 0.8 0.9 0.95 0.98 0.99]
 
