@@ -19,6 +19,7 @@ import gymnasium as gym
 import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
+from threadpoolctl import threadpool_limits
 
 import rlcore
 import rlcore.envs  # noqa: F401  (registers the rlcore/* environments)
@@ -198,6 +199,9 @@ def train_in(cfg: DictConfig, experiment: Experiment, run_dir: Path) -> float:
     if (run_dir / CHECKPOINT_FILE).exists():
         check_same_run(checkpoint_identity(run_dir / CHECKPOINT_FILE), identity, run_dir, schema_defaults(experiment))
     torch.set_num_threads(experiment.trainer.torch_threads)
+    # numpy's BLAS as well: its default of one thread per CPU in each of two runs side by side (a
+    # sweep's jobs, a benchmark's) made LSPI's fit on the bicycle 5x slower (docs/benchmarks.md)
+    threadpool_limits(experiment.trainer.torch_threads)
     seed_everything(experiment.seed)
     env, eval_env, algo = build(experiment)
     with contextlib.ExitStack() as closing:  # every exit path closes the envs, the workers and the logger

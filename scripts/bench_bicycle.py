@@ -1,13 +1,14 @@
 """The bicycle as Lagoudakis & Parr (2003) measured it: train per seed, then test the greedy policy.
 
-    python scripts/bench_bicycle.py [--seeds 10] [--first-seed 1000] [--tests 20] [train.py overrides ...]
+    python scripts/bench_bicycle.py [--seeds 10] [--first-seed 1000] [--tests 20] [--jobs 1] [train.py overrides ...]
 
 Each seed trains with ``train.py experiment=lspi_bicycle <overrides> seed=<k>`` (``rlcore/bench.py``:
 one process per seed, reused at the same commit) and its greedy policy then rides ``--tests``
 episodes of at most ``env.max_episode_steps`` steps (72000, 720 s) from the upright start, each
-with its own noise. Per seed: the fraction of test episodes that reach the goal (task ``goal``) or
-do not fall (task ``balance``), and the mean balancing steps -- the paper's "probability of
-success" (about 95%) and "expected number of balancing steps" (about 70000). Results go to
+with its own noise; ``--jobs`` seeds at once, each in its own process. Per seed: the fraction of
+test episodes that reach the goal (task ``goal``) or do not fall (task ``balance``), and the mean
+balancing steps -- the paper's "probability of success" (about 95%) and "expected number of
+balancing steps" (about 70000). Results go to
 ``benchmarks/bicycle_<name>.{json,md}`` with the commit and the machine, with the keys of
 ``bench_learning.py``'s results too (the runs' own ``episodes_to_solve``), so that
 ``bench_table.py`` lists it beside the others.
@@ -17,6 +18,8 @@ from __future__ import annotations
 
 import argparse
 import json
+from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 
 import gymnasium as gym
 import numpy as np
@@ -46,11 +49,23 @@ def ride_greedy_policy(run_dir, seed: int, tests: int) -> dict:
     return {"task": experiment.env.task, "steps": steps, "successes": successes}
 
 
+def benchmark_seed(overrides: list[str], runs, commit: str, tests: int, seed: int) -> tuple[dict, dict]:
+    """Train one seed (or reuse its run) and ride its greedy policy: (summary, test rides)."""
+    summary = run_train_seed(overrides, runs / f"seed{seed}", seed, commit)
+    tested = ride_greedy_policy(runs / f"seed{seed}", seed, tests)
+    tested.update(seed=seed, success_rate=float(np.mean(tested["successes"])), wall_time_s=summary["wall_time_s"])
+    tested["mean_steps"] = float(np.mean(tested["steps"]))
+    rides = f"success {tested['success_rate']:.0%}, mean balancing steps {tested['mean_steps']:.0f}"
+    print(f"  seed {seed}: {rides}", flush=True)
+    return summary, tested
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=10, help="how many seeds")
     parser.add_argument("--first-seed", type=int, default=1000, help="seeds run from here on")
     parser.add_argument("--tests", type=int, default=20, help="test episodes per seed")
+    parser.add_argument("--jobs", type=int, default=1, help="seeds at once (more than 1 distorts wall times)")
     parser.add_argument("--name", help="results name; default: from the overrides")
     parser.add_argument("overrides", nargs="*", help="train.py overrides after experiment=lspi_bicycle")
     args = parser.parse_args()
@@ -61,15 +76,9 @@ def main() -> None:
     if args.first_seed:
         name += f"_seeds-{seeds.start}-{seeds.stop - 1}"
 
-    results, summaries = [], []
-    for seed in seeds:
-        summary = run_train_seed(overrides, runs / f"seed{seed}", seed, commit)
-        summaries.append(summary)
-        tested = ride_greedy_policy(runs / f"seed{seed}", seed, args.tests)
-        tested.update(seed=seed, success_rate=float(np.mean(tested["successes"])), wall_time_s=summary["wall_time_s"])
-        tested["mean_steps"] = float(np.mean(tested["steps"]))
-        print(f"  success {tested['success_rate']:.0%}, mean balancing steps {tested['mean_steps']:.0f}", flush=True)
-        results.append(tested)
+    with ProcessPoolExecutor(args.jobs) as pool:
+        per_seed = list(pool.map(partial(benchmark_seed, overrides, runs, commit, args.tests), seeds))
+    summaries, results = [summary for summary, _ in per_seed], [tested for _, tested in per_seed]
 
     rate_median, rate_q25, rate_q75 = median_iqr([r["success_rate"] for r in results])
     steps_median, steps_q25, steps_q75 = median_iqr([r["mean_steps"] for r in results])
@@ -82,6 +91,7 @@ def main() -> None:
         "overrides": overrides,
         "seeds": args.seeds,
         "tests_per_seed": args.tests,
+        "jobs": args.jobs,
         "task": task,
         "success_rate_median": rate_median,
         "success_rate_iqr": [rate_q25, rate_q75],

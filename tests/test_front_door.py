@@ -14,6 +14,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+import threadpoolctl
 import yaml
 from omegaconf import OmegaConf
 
@@ -115,6 +116,9 @@ def test_train_then_load_replays_the_final_evaluation(overrides, tmp_path):
     assert "final greedy return" in (result.run_dir / "train.log").read_text()
     saved = yaml.safe_load((result.run_dir / ".hydra" / "overrides.yaml").read_text())
     assert "seed=2" in saved and not any(o.startswith("hydra.") for o in saved)
+
+    # trainer.torch_threads=1 holds numpy's BLAS to one thread too (its default here: one per CPU)
+    assert all(pool["num_threads"] == 1 for pool in threadpoolctl.threadpool_info())
 
     policy = rlcore.load(result.run_dir)
     experiment, _ = rlcore.api.load_run(str(result.run_dir))  # a str path as well as a Path
