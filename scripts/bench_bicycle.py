@@ -69,6 +69,8 @@ def main() -> None:
     parser.add_argument("--name", help="results name; default: from the overrides")
     parser.add_argument("overrides", nargs="*", help="train.py overrides after experiment=lspi_bicycle")
     args = parser.parse_args()
+    if args.jobs < 1:
+        parser.error(f"--jobs={args.jobs} is not allowed; at least 1")
     overrides = ["experiment=lspi_bicycle", *args.overrides]
     name = "bicycle_" + (args.name or "_".join(o.replace("=", "-") for o in args.overrides) or "default")
     runs, commit = ROOT / "runs" / "bench" / name, git_commit()

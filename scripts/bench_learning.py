@@ -29,6 +29,8 @@ def main() -> None:
     parser.add_argument("--name", help="results name; default: from the overrides")
     parser.add_argument("overrides", nargs="*", help="train.py overrides, e.g. algo=nfq env.actions=discrete")
     args = parser.parse_args()
+    if args.jobs < 1:
+        parser.error(f"--jobs={args.jobs} is not allowed; at least 1")
     name = args.name or "_".join(o.replace("=", "-").replace("/", "-") for o in args.overrides) or "default"
     runs, commit = ROOT / "runs" / "bench" / name, git_commit()
     if args.first_seed:
