@@ -19,6 +19,7 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m pip install --quiet "torch==$(TORCH_VERSION)"
 	$(PYTHON) -m pip install --quiet -e ".[dev,sweeps]"
 	$(PYTHON) -m pip install --quiet --no-deps "hydra-optuna-sweeper==$(OPTUNA_SWEEPER_VERSION)"
+	$(PYTHON) -m compileall -q rlcore envs  # bytecode, also where PYTHONDONTWRITEBYTECODE is set
 	touch $(STAMP)
 
 train: $(STAMP)

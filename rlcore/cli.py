@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import copy
+import gc
 import itertools
 import logging
 import math
@@ -502,6 +503,9 @@ def main() -> None:
     cfg = preflight(sys.argv[1:])
     if cfg is not None:
         run_single(cfg)
-        return
-    OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
-    hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name=CONFIG_NAME)(hydra_job)()
+    else:
+        OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
+        hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name=CONFIG_NAME)(hydra_job)()
+    # The interpreter's last garbage collections at exit would visit every object of torch's
+    # modules, about half a second (benchmarks/startup.md); frozen objects are left to the OS.
+    gc.freeze()

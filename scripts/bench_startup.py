@@ -1,14 +1,15 @@
 """Whole-process cost of starting a run: the bare imports, ``train.py --cfg job`` and a tiny run.
 
 Each command runs as a fresh process, the commands alternate over ``--rounds`` rounds, and the
-median of each is reported:
+median and the fastest of each are reported (on a busy machine the fastest is the steadier figure):
 
 - ``imports``: ``python -c "import torch, mujoco, gymnasium, hydra"``, the floor any run pays;
 - ``cfg_job``: ``train.py --cfg job`` (compose and check the config, print it);
 - ``tiny_run_1_worker``: ``train.py algo=cmaes trainer.rollout_workers=1 trainer.max_episodes=8``;
 - ``tiny_run_default``: the same run with the default ``trainer.rollout_workers``.
 
-The tiny run's time over the bare imports' is the fixed cost of a run. With ``--baseline COMMIT``
+The tiny run's time over the bare imports' is the fixed cost of a run. Both trees' modules are
+compiled to bytecode first, as ``make setup`` does. With ``--baseline COMMIT``
 the same commands are timed on that commit's tree too (a temporary git worktree), in the same
 rounds, side by side. Results: ``benchmarks/startup.{json,md}``.
 
@@ -62,6 +63,8 @@ def main() -> None:
         trees = {"this tree": ROOT}
         if args.baseline:
             trees[f"baseline {args.baseline}"] = stack.enter_context(checkout(args.baseline))
+        for tree in trees.values():  # as `make setup` does: no tree pays for compiling its modules
+            subprocess.run([sys.executable, "-m", "compileall", "-q", "rlcore", "envs"], cwd=tree, check=True)
         run_dir = Path(stack.enter_context(tempfile.TemporaryDirectory()))
         times = {label: {} for label in trees}
         for round_index in range(args.rounds):
@@ -71,20 +74,26 @@ def main() -> None:
             print(f"round {round_index + 1}/{args.rounds}", flush=True)
 
     medians = {label: {name: statistics.median(t) for name, t in by_name.items()} for label, by_name in times.items()}
-    result = {**provenance(), "rounds": args.rounds, "median_s": medians, "seconds": times}
+    fastest = {label: {name: min(t) for name, t in by_name.items()} for label, by_name in times.items()}
+    result = {**provenance(), "rounds": args.rounds, "median_s": medians, "fastest_s": fastest, "seconds": times}
     out = ROOT / "benchmarks"
     out.mkdir(exist_ok=True)
     (out / "startup.json").write_text(json.dumps(result, indent=2) + "\n")
     labels = list(trees)
-    header = "| command | " + " | ".join(f"{label} (s)" for label in labels) + " |"
+    header = "| command | " + " | ".join(f"{label}: median (fastest) (s)" for label in labels) + " |"
     rows = [header, "|---|" + "---|" * len(labels)]
     for name in medians[labels[0]]:
-        rows.append(f"| `{name}` | " + " | ".join(f"{medians[label][name]:.2f}" for label in labels) + " |")
-    ratios = [f"{label}: {medians[label]['tiny_run_1_worker'] / medians[label]['imports']:.2f}x" for label in labels]
+        cells = [f"{medians[label][name]:.2f} ({fastest[label][name]:.2f})" for label in labels]
+        rows.append(f"| `{name}` | " + " | ".join(cells) + " |")
+    ratios = [
+        f"{label}: {medians[label]['tiny_run_1_worker'] / medians[label]['imports']:.2f}x "
+        f"({fastest[label]['tiny_run_1_worker'] / fastest[label]['imports']:.2f}x of the fastest rounds)"
+        for label in labels
+    ]
     table = (
         "# Start-up cost\n\n"
         f"commit {result['commit']}, {result['date']}, {result['machine']}\n\n"
-        f"Whole-process seconds, median of {args.rounds} alternating rounds (`scripts/bench_startup.py`). "
+        f"Whole-process seconds, median and fastest of {args.rounds} alternating rounds (`scripts/bench_startup.py`). "
         f"The tiny run is `train.py {' '.join(TINY_RUN)}`.\n\n" + "\n".join(rows) + "\n\n"
         f"A tiny run with one worker over the bare imports: {', '.join(ratios)}.\n"
     )
