@@ -49,15 +49,16 @@ def test_a_run_that_stops_when_converged_ends_there_and_a_test_that_never_fires_
 
 
 def test_return_change_fires_once_two_windows_of_training_returns_agree(run_dir):
-    # CMA-ES balances the pole: its population's returns settle at the 1000-step limit
-    converging = ["algo=cmaes", "trainer.max_episodes=600", "trainer.stop_when_converged=true",
-                  "trainer.convergence_window=5", "trainer.convergence_threshold=0.02"]  # fmt: skip
+    # CMA-ES balances the pole: its population's returns settle at the episodes' limit (100 steps here)
+    converging = ["algo=cmaes", "env.max_episode_steps=100", "trainer.max_episodes=600",
+                  "trainer.stop_when_converged=true", "trainer.convergence_window=5",
+                  "trainer.convergence_threshold=0.02"]  # fmt: skip
     summary = train_in_process(run_dir, *converging)
     returns = logged(run_dir, "train/population_return_mean")
     assert summary["episodes_to_solve"] is not None and summary["episodes_to_converge"] is not None
     assert summary["total_episodes"] == max(summary["episodes_to_solve"], summary["episodes_to_converge"])
     before, last = sum(returns[-10:-5]) / 5, sum(returns[-5:]) / 5
-    assert abs(last - before) <= 0.02 * before and last > 900
+    assert abs(last - before) <= 0.02 * before and last > 90
 
     # the same run without the evaluations between the solve and the end
     quiet = train_in_process(run_dir / "quiet", *converging, "trainer.eval_after_solved=false")
