@@ -1,10 +1,16 @@
 """Steps per second of rlcore/CartPole-v0 against the raw MuJoCo calls it makes.
 
-Both loops run side by side in one process, interleaved over many short rounds: the environment
-returned by ``gym.make`` (with its wrappers) and a bare ``mj_step(model, data, nstep=frame_skip)``
-loop on the same model. The overhead ratio is env time / raw time per control step, from the
-fastest round of each loop (the estimate least disturbed by other load, as ``timeit`` does); the
-median of the per-round ratios is reported beside it. Results go to ``benchmarks/env_step.{json,md}``.
+The loops run side by side in one process, interleaved over many short rounds:
+- the environment returned by ``gym.make`` (with its wrappers);
+- a bare ``mj_step(model, data, nstep=frame_skip)`` loop on the env's own model and data;
+- the same loop on a fresh ``MjData`` of that model;
+- the same loop on a fresh ``MjData`` with collision detection on, as the model had it before
+  ``<flag contact="disable"/>`` (nothing in it collides: the same motion, bit for bit).
+
+The overhead ratio is env time / raw time per control step, from the fastest round of each loop
+(the estimate least disturbed by other load, as ``timeit`` does); the median of the per-round
+ratios is reported beside it. Each loop is also given in simulated seconds per second of wall
+time. Results go to ``benchmarks/env_step.{json,md}``.
 
     python scripts/bench_env.py [--steps 2000] [--rounds 51]
 """
@@ -21,7 +27,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
-import rlcore.envs  # noqa: F401
+from rlcore.envs.cartpole import MODEL_PATH
 from rlcore.provenance import ROOT, provenance
 
 
@@ -53,14 +59,32 @@ def main() -> None:
 
     env = gym.make("rlcore/CartPole-v0", task="swingup")  # swing-up never terminates: no resets
     raw = env.unwrapped
-    model, data = raw.model, raw.data  # the very calls the env makes, on its own model and data
-    env_times, raw_times, ratios = [], [], []
+    model = raw.model
+    with_collisions = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
+    with_collisions.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    loops = {
+        "gym.make env": lambda: time_env(env, args.steps),
+        "raw mj_step, the env's data": lambda: time_raw(model, raw.data, raw.frame_skip, args.steps),
+        "raw mj_step, a fresh MjData": lambda: time_raw(model, fresh, raw.frame_skip, args.steps),
+        "raw mj_step, a fresh MjData, collision detection on": lambda: time_raw(
+            with_collisions, fresh_with_collisions, raw.frame_skip, args.steps
+        ),
+    }
+    times = {name: [] for name in loops}
     for _ in range(args.rounds):
-        env_time = time_env(env, args.steps)
-        raw_time = time_raw(model, data, raw.frame_skip, args.steps)
-        env_times.append(env_time)
-        raw_times.append(raw_time)
-        ratios.append(env_time / raw_time)
+        fresh, fresh_with_collisions = mujoco.MjData(model), mujoco.MjData(with_collisions)
+        for name, loop in loops.items():
+            times[name].append(loop())
+    names = list(loops)
+    fastest = {name: min(t) for name, t in times.items()}
+    simulated_s_per_step = raw.frame_skip * model.opt.timestep
+
+    def ratio(a: str, b: str) -> dict:
+        return {
+            "fastest_rounds": fastest[a] / fastest[b],
+            "median_of_rounds": statistics.median(x / y for x, y in zip(times[a], times[b], strict=True)),
+        }
+
     result = {
         **provenance(),
         "env": str(env),
@@ -68,25 +92,37 @@ def main() -> None:
         "timestep_s": model.opt.timestep,
         "steps_per_round": args.steps,
         "rounds": args.rounds,
-        "env_steps_per_s": 1 / min(env_times),
-        "raw_steps_per_s": 1 / min(raw_times),
-        "env_us_per_step": 1e6 * min(env_times),
-        "raw_us_per_step": 1e6 * min(raw_times),
-        "overhead_ratio": min(env_times) / min(raw_times),
-        "overhead_ratio_median_of_rounds": statistics.median(ratios),
+        "us_per_step": {name: 1e6 * fastest[name] for name in names},
+        "steps_per_s": {name: 1 / fastest[name] for name in names},
+        "simulated_s_per_s": {name: simulated_s_per_step / fastest[name] for name in names},
+        "overhead_ratio": ratio(names[0], names[1]),
+        "overhead_ratio_fresh_data": ratio(names[0], names[2]),
+        "collision_detection_off_speed_up": ratio(names[3], names[2]),
     }
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "env_step.json").write_text(json.dumps(result, indent=2) + "\n")
+    rows = "".join(
+        f"| {name} | {result['steps_per_s'][name]:.0f} | {result['us_per_step'][name]:.1f} | "
+        f"{result['simulated_s_per_s'][name]:.0f} |\n"
+        for name in names
+    )
+
+    def said(key: str) -> str:
+        fastest_rounds, median = result[key]["fastest_rounds"], result[key]["median_of_rounds"]
+        return f"**{fastest_rounds:.3f}** (median of the per-round ratios {median:.3f})"
+
     table = (
         "# Environment step throughput\n\n"
         f"commit {result['commit']}, {result['date']}, {result['machine']}\n\n"
         f"`{result['env']}` against `mj_step(model, data, nstep={raw.frame_skip})` "
-        f"(timestep {model.opt.timestep} s), {args.rounds} interleaved rounds of {args.steps} steps.\n\n"
-        "| loop | steps/s | us/step |\n|---|---|---|\n"
-        f"| gym.make env | {result['env_steps_per_s']:.0f} | {result['env_us_per_step']:.1f} |\n"
-        f"| raw mj_step | {result['raw_steps_per_s']:.0f} | {result['raw_us_per_step']:.1f} |\n\n"
-        f"Overhead ratio (fastest rounds): **{result['overhead_ratio']:.3f}**; "
-        f"median of the per-round ratios: {result['overhead_ratio_median_of_rounds']:.3f}\n"
+        f"(timestep {model.opt.timestep} s), {args.rounds} interleaved rounds of {args.steps} steps "
+        "(`scripts/bench_env.py`; fastest rounds).\n\n"
+        "| loop | control steps/s | us per control step | simulated s per s |\n|---|---|---|---|\n"
+        f"{rows}\n"
+        f"- The env over the raw calls on its own data: {said('overhead_ratio')}; "
+        f"on a fresh MjData: {said('overhead_ratio_fresh_data')}.\n"
+        f'- Collision detection off (the model\'s `<flag contact="disable"/>`): the raw calls '
+        f"{said('collision_detection_off_speed_up')} times as fast.\n"
     )
     (args.out / "env_step.md").write_text(table)
     print(table)

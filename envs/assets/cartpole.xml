@@ -7,7 +7,10 @@
 -->
 <mujoco model="cartpole">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="RK4" gravity="0 0 -9.81"/>
+  <!-- nothing collides (every geom has contype 0): collision detection is off, the same motion 10% faster -->
+  <option timestep="0.002" integrator="RK4" gravity="0 0 -9.81">
+    <flag contact="disable"/>
+  </option>
 
   <visual>
     <global offwidth="640" offheight="480"/>
