@@ -1,7 +1,8 @@
 """The pole-balancing car (cart-pole) as a MuJoCo gymnasium environment.
 
 A 1.0 kg cart on a 4.8 m rail carries a 0.1 kg, 1.0 m pole on a free hinge and is pushed by a
-motor force of at most 10 N (``assets/cartpole.xml``). The agent acts at 50 Hz.
+motor force of at most 10 N (``assets/cartpole.xml``). The agent acts at 50 Hz. The physics
+integrates RK4 steps of 20 ms in the balance task and of 2 ms in the swing-up (``PHYSICS``).
 
 Observation (``observation=``):
   * ``angle`` -- ``[x, theta, x_dot, theta_dot]``: cart position (m), pole angle (rad, 0 = upright,
@@ -51,6 +52,11 @@ OBSERVATIONS = ("angle", "sincos")
 ANGLE_LIMIT = 12 * math.pi / 180
 RAIL_LIMIT = 2.4
 UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS = 100
+# Physics per task: (RK4 time step in s, steps per 20 ms action). The balance task keeps the pole
+# within 12 degrees and the cart on the rail, where one 20 ms step stays within 1e-6 of a 0.5 ms
+# reference (benchmarks/integration.md); the swing-up's cart runs into the end stops, which need
+# the XML's 2 ms.
+PHYSICS = {"balance": (0.02, 1), "swingup": (0.002, 10)}
 
 
 class CartPoleEnv(MujocoEnv):
@@ -63,7 +69,6 @@ class CartPoleEnv(MujocoEnv):
         task: str = "balance",
         actions: str = "continuous",
         discrete_forces: tuple[float, ...] = (-10.0, 0.0, 10.0),
-        frame_skip: int = 10,
         start_spread: tuple[float, ...] | None = None,
         observation: str = "angle",
         render_mode: str | None = None,
@@ -82,7 +87,8 @@ class CartPoleEnv(MujocoEnv):
         self.task = task
         self.actions = actions
         self.observation = observation
-        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
+        timestep, frame_skip = PHYSICS[task]
+        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height, timestep)
         self.max_force = float(self.model.actuator_gear[0, 0])
 
         self.action_space, self._controls = force_actions(actions, discrete_forces, self.max_force)

@@ -34,7 +34,10 @@ class MujocoEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"]}
 
-    def load_model(self, path: Path, frame_skip: int, render_mode: str | None, width: int, height: int) -> None:
+    def load_model(
+        self, path: Path, frame_skip: int, render_mode: str | None, width: int, height: int, timestep: float | None = None
+    ) -> None:
+        """Load the model; ``timestep`` (s) replaces the XML's physics time step."""
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode={render_mode!r} is not one of {self.metadata['render_modes']}")
         if frame_skip < 1:
@@ -44,6 +47,8 @@ class MujocoEnv(gym.Env):
         self._width, self._height = width, height
         self._renderer = None
         self.model = mujoco.MjModel.from_xml_path(str(path))
+        if timestep is not None:
+            self.model.opt.timestep = timestep
         self.data = mujoco.MjData(self.model)
         self.dt = self.model.opt.timestep * self.frame_skip
 

@@ -5,7 +5,10 @@ The loops run side by side in one process, interleaved over many short rounds:
 - a bare ``mj_step(model, data, nstep=frame_skip)`` loop on the env's own model and data;
 - the same loop on a fresh ``MjData`` of that model;
 - the same loop on a fresh ``MjData`` with collision detection on, as the model had it before
-  ``<flag contact="disable"/>`` (nothing in it collides: the same motion, bit for bit).
+  ``<flag contact="disable"/>`` (nothing in it collides: the same motion, bit for bit);
+- the balance task's env (one RK4 step of 20 ms per action), with zero force and a reset at each
+  fall, beside the same env with the physics it had before: 10 RK4 steps of 2 ms per action,
+  collision detection on (the same episode lengths: ``benchmarks/integration.md``).
 
 The overhead ratio is env time / raw time per control step, from the fastest round of each loop
 (the estimate least disturbed by other load, as ``timeit`` does); the median of the per-round
@@ -62,12 +65,21 @@ def main() -> None:
     model = raw.model
     with_collisions = mujoco.MjModel.from_xml_path(str(MODEL_PATH))
     with_collisions.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    balance = gym.make("rlcore/CartPole-v0", task="balance")
+    balance_before = gym.make("rlcore/CartPole-v0", task="balance")
+    before = balance_before.unwrapped
+    before.model.opt.timestep, before.frame_skip = 0.002, 10
+    before.model.opt.disableflags &= ~int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     loops = {
         "gym.make env": lambda: time_env(env, args.steps),
         "raw mj_step, the env's data": lambda: time_raw(model, raw.data, raw.frame_skip, args.steps),
         "raw mj_step, a fresh MjData": lambda: time_raw(model, fresh, raw.frame_skip, args.steps),
         "raw mj_step, a fresh MjData, collision detection on": lambda: time_raw(
             with_collisions, fresh_with_collisions, raw.frame_skip, args.steps
+        ),
+        "gym.make env, balance task": lambda: time_env(balance, args.steps),
+        "gym.make env, balance task, the physics before (2 ms x 10, collisions on)": lambda: time_env(
+            balance_before, args.steps
         ),
     }
     times = {name: [] for name in loops}
@@ -98,6 +110,7 @@ def main() -> None:
         "overhead_ratio": ratio(names[0], names[1]),
         "overhead_ratio_fresh_data": ratio(names[0], names[2]),
         "collision_detection_off_speed_up": ratio(names[3], names[2]),
+        "balance_task_speed_up": ratio(names[5], names[4]),
     }
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "env_step.json").write_text(json.dumps(result, indent=2) + "\n")
@@ -123,6 +136,8 @@ def main() -> None:
         f"on a fresh MjData: {said('overhead_ratio_fresh_data')}.\n"
         f'- Collision detection off (the model\'s `<flag contact="disable"/>`): the raw calls '
         f"{said('collision_detection_off_speed_up')} times as fast.\n"
+        f"- The balance task's env against its physics before: {said('balance_task_speed_up')} times the "
+        "control steps per second.\n"
     )
     (args.out / "env_step.md").write_text(table)
     print(table)

@@ -10,6 +10,13 @@ the exact trajectory here. A case's error is the largest absolute difference ove
 has an error too, and where the motion hits contacts or joint limits it is large: there the
 trajectory is not settled at any of these time steps.
 
+The open-loop sequences drive the cart-pole into its end stops and let the pole fall for seconds,
+which the balance task never does: it ends when the pole passes 12 degrees or the cart leaves the
+rail. A second measure follows the balance task's own trajectories (``measure_balance_task``): 20
+starts, each under a state feedback that balances for the whole 20 s (with and without noise on
+its force, each setting closing the loop itself) and under random and zero forces until the
+reference's episode ends; the errors are the largest over every control step.
+
 A setting is within tolerance when, in every case (start x sequence) and at both horizons, its
 error is at most 1e-3 for positions (1 mm, 1 mrad) and 1e-2 for velocities where the reference
 moved freely until then (no contact, no joint limit), and at most ``max(that, 2 x today's error in
@@ -46,7 +53,7 @@ INTEGRATORS = {"Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtInteg
 
 # robot: (env id, env kwargs, candidate settings (integrator, time step s)); today's setting first
 ROBOTS = {
-    "cartpole (balance starts)": ("rlcore/CartPole-v0", {"task": "balance"}, [
+    "cartpole (balance starts, open loop: into the end stops)": ("rlcore/CartPole-v0", {"task": "balance"}, [
         ("RK4", 0.002), ("RK4", 0.004), ("RK4", 0.005), ("RK4", 0.01), ("RK4", 0.02),
         ("implicitfast", 0.002), ("implicitfast", 0.005), ("Euler", 0.002)]),
     "cartpole (swing-up starts)": ("rlcore/CartPole-v0", {"task": "swingup"}, [
@@ -149,6 +156,78 @@ def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds
     return rows
 
 
+BALANCE_SETTINGS = [0.002, 0.005, 0.01, 0.02]  # RK4 time steps (s) within the balance task
+BALANCE_REFERENCE = 0.0005
+
+
+def balance_feedback(state: np.ndarray) -> float:
+    """A hand-tuned state feedback (the env tests' lqr_like_controller) that balances the pole."""
+    x, theta, x_dot, theta_dot = state
+    return (1.0 * x + 30.0 * theta + 2.0 * x_dot + 6.0 * theta_dot) / 10.0
+
+
+def balance_episode(env: gym.Env, timestep: float, start: int, forces) -> np.ndarray:
+    """States [x, theta, x_dot, theta_dot] after each control step of one balance episode;
+    ``forces(step, state)`` gives the normalised force (clipped to [-1, 1])."""
+    configure(env, "RK4", timestep, 0.02)
+    state, _ = env.reset(seed=start)
+    states = []
+    for step in range(1000):
+        state, _, terminated, truncated, _ = env.unwrapped.step(np.array([np.clip(forces(step, state), -1, 1)]))
+        states.append(np.r_[env.unwrapped.data.qpos, env.unwrapped.data.qvel])
+        if terminated:
+            break
+    return np.array(states)
+
+
+def measure_balance_task(rounds: int) -> list[dict]:
+    """Errors along the balance task's own trajectories against RK4 at ``BALANCE_REFERENCE``."""
+    env = gym.make("rlcore/CartPole-v0", task="balance")
+    rng = np.random.default_rng(0)
+    noise, random_forces = 0.5 * rng.standard_normal((20, 1000)), rng.uniform(-1, 1, (20, 1000))
+    cases = {  # name: forces(start) -> forces(step, state)
+        "feedback": lambda k: lambda step, state: balance_feedback(state),
+        "noisy feedback": lambda k: lambda step, state: balance_feedback(state) + noise[k, step],
+        "random": lambda k: lambda step, state: random_forces[k, step],
+        "zero": lambda k: lambda step, state: 0.0,
+    }
+    errors = {dt: {"position": 0.0, "velocity": 0.0, "lengths_differ": 0} for dt in BALANCE_SETTINGS}
+    steps = 0
+    for start in range(20):
+        for forces in cases.values():
+            reference = balance_episode(env, BALANCE_REFERENCE, start, forces(start))
+            steps += len(reference)
+            for dt in BALANCE_SETTINGS:
+                states = balance_episode(env, dt, start, forces(start))
+                n = min(len(states), len(reference))
+                difference = np.abs(states[:n] - reference[:n])
+                errors[dt]["position"] = max(errors[dt]["position"], float(difference[:, :2].max()))
+                errors[dt]["velocity"] = max(errors[dt]["velocity"], float(difference[:, 2:].max()))
+                errors[dt]["lengths_differ"] += len(states) != len(reference)
+    seconds = {dt: [] for dt in BALANCE_SETTINGS}
+    for _ in range(rounds):
+        for dt in BALANCE_SETTINGS:
+            configure(env, "RK4", dt, 0.02)
+            env.reset(seed=0)
+            begin = time.perf_counter()
+            for _ in range(2000):
+                if env.unwrapped.step(np.zeros(1))[2]:
+                    env.reset()
+            seconds[dt].append((time.perf_counter() - begin) / 2000)
+    env.close()
+    slowest = statistics.median(seconds[BALANCE_SETTINGS[0]])
+    return [
+        {"integrator": "RK4", "timestep_s": dt, "frame_skip": round(0.02 / dt), "cases": 20 * len(cases),
+         "control_steps": steps, "position_error": errors[dt]["position"], "velocity_error": errors[dt]["velocity"],
+         "episode_lengths_differ": errors[dt]["lengths_differ"],
+         "within_tolerance": bool(errors[dt]["position"] <= POSITION_TOLERANCE
+                                  and errors[dt]["velocity"] <= VELOCITY_TOLERANCE),
+         "us_per_control_step": 1e6 * statistics.median(seconds[dt]),
+         "speed_up": slowest / statistics.median(seconds[dt])}
+        for dt in BALANCE_SETTINGS
+    ]  # fmt: skip
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=3, help="timing rounds, settings interleaved")
@@ -158,9 +237,11 @@ def main() -> None:
     results = {
         name: measure(env_id, kwargs, settings, args.rounds) for name, (env_id, kwargs, settings) in ROBOTS.items()
     }
+    balance = measure_balance_task(args.rounds)
     result = {
         **provenance(), "position_tolerance": POSITION_TOLERANCE, "velocity_tolerance": VELOCITY_TOLERANCE,
         "today_factor": TODAY_FACTOR, "reference_refinement": REFERENCE_REFINEMENT, "robots": results,
+        "balance_task": balance,
     }  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "integration.json").write_text(json.dumps(result, indent=2) + "\n")
@@ -189,6 +270,21 @@ def main() -> None:
                 f"| {r['velocity_error_1s']:.1e} | {r['velocity_error_5s']:.1e} | {r['us_per_control_step']:.1f} "
                 f"| {r['speed_up']:.2f}x | {r['cases_beyond_tolerance']} of {len(STARTS) * 3} |"
             )
+    lines += ["", "## cartpole, within the balance task", "",
+              f"{balance[0]['cases']} episodes from 20 starts (state feedback with and without noise, 20 s;",
+              "random and zero forces until the reference's episode ends;",
+              f"{balance[0]['control_steps']} control steps), against RK4 at {1000 * BALANCE_REFERENCE:g} ms;",
+              "the largest error over every control step. The env's setting: RK4 at 20 ms, one step per action",
+              "(`envs/cartpole.py`, `PHYSICS`).", "",
+              "| integrator | time step (ms) | frame_skip | position error | velocity error "
+              "| episode lengths that differ | within tolerance | us per control step | speed-up |",
+              "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for r in balance:
+        lines.append(
+            f"| {r['integrator']} | {1000 * r['timestep_s']:g} | {r['frame_skip']} | {r['position_error']:.1e} "
+            f"| {r['velocity_error']:.1e} | {r['episode_lengths_differ']} of {r['cases']} | {r['within_tolerance']} "
+            f"| {r['us_per_control_step']:.1f} | {r['speed_up']:.2f}x |"
+        )
     table = "\n".join(lines) + "\n"
     (args.out / "integration.md").write_text(table)
     print(table)

@@ -3,7 +3,9 @@
   The classic parameters of Barto, Sutton & Anderson (1983): a 1.0 kg cart on a rail,
   a 0.1 kg pole of length 1.0 m hinged on top of it, pushed by a force of at most 10 N.
   The rail spans +-2.4 m; end stops at +-2.5 m keep the cart on it in the swing-up task.
-  Physics at 500 Hz (timestep 0.002 s); the environment acts at 50 Hz (frame_skip 10).
+  Physics at 500 Hz (timestep 0.002 s) for the swing-up, whose cart runs into the end stops; the
+  balance task replaces it with one RK4 step of 20 ms per action (envs/cartpole.py, PHYSICS). The
+  environment acts at 50 Hz.
 -->
 <mujoco model="cartpole">
   <compiler angle="radian" autolimits="true"/>
