@@ -35,7 +35,13 @@ class MujocoEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"]}
 
     def load_model(
-        self, path: Path, frame_skip: int, render_mode: str | None, width: int, height: int, timestep: float | None = None
+        self,
+        path: Path,
+        frame_skip: int,
+        render_mode: str | None,
+        width: int,
+        height: int,
+        timestep: float | None = None,
     ) -> None:
         """Load the model; ``timestep`` (s) replaces the XML's physics time step."""
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
