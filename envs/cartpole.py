@@ -53,7 +53,7 @@ ANGLE_LIMIT = 12 * math.pi / 180
 RAIL_LIMIT = 2.4
 UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS = 100
 # Physics per task: (RK4 time step in s, steps per 20 ms action). The balance task keeps the pole
-# within 12 degrees and the cart on the rail, where one 20 ms step stays within 1e-6 of a 0.5 ms
+# within 12 degrees and the cart on the rail, where one 20 ms step stays within 1.1e-5 of a 0.5 ms
 # reference (benchmarks/integration.md); the swing-up's cart runs into the end stops, which need
 # the XML's 2 ms.
 PHYSICS = {"balance": (0.02, 1), "swingup": (0.002, 10)}
