@@ -169,7 +169,7 @@ def balance_feedback(state: np.ndarray) -> float:
 def balance_episode(env: gym.Env, timestep: float, start: int, forces) -> np.ndarray:
     """States [x, theta, x_dot, theta_dot] after each control step of one balance episode;
     ``forces(step, state)`` gives the normalised force (clipped to [-1, 1])."""
-    configure(env, "RK4", timestep, 0.02)
+    configure(env, "RK4", timestep, env.unwrapped.dt)
     state, _ = env.reset(seed=start)
     states = []
     for step in range(1000):
@@ -207,17 +207,18 @@ def measure_balance_task(rounds: int) -> list[dict]:
     seconds = {dt: [] for dt in BALANCE_SETTINGS}
     for _ in range(rounds):
         for dt in BALANCE_SETTINGS:
-            configure(env, "RK4", dt, 0.02)
+            configure(env, "RK4", dt, env.unwrapped.dt)
             env.reset(seed=0)
             begin = time.perf_counter()
             for _ in range(2000):
                 if env.unwrapped.step(np.zeros(1))[2]:
                     env.reset()
             seconds[dt].append((time.perf_counter() - begin) / 2000)
+    control_period = env.unwrapped.dt
     env.close()
     slowest = statistics.median(seconds[BALANCE_SETTINGS[0]])
     return [
-        {"integrator": "RK4", "timestep_s": dt, "frame_skip": round(0.02 / dt), "cases": 20 * len(cases),
+        {"integrator": "RK4", "timestep_s": dt, "frame_skip": round(control_period / dt), "cases": 20 * len(cases),
          "control_steps": steps, "position_error": errors[dt]["position"], "velocity_error": errors[dt]["velocity"],
          "episode_lengths_differ": errors[dt]["lengths_differ"],
          "within_tolerance": bool(errors[dt]["position"] <= POSITION_TOLERANCE
