@@ -14,11 +14,24 @@ TEST_PROCESSES ?= 2
 
 setup: $(STAMP)
 
+# uv installs what pip would, unpacking and compiling in parallel: the set-up takes about half as long.
+UV_VERSION ?= 0.13.15
+UV := $(VENV)/bin/uv
+UV_INSTALL := $(UV) pip install --quiet --python $(PYTHON) --compile-bytecode
+# The CPU build of torch lies where pip's find-links point (PIP_FIND_LINKS); uv looks there only when
+# told. Where it is not set, pip installs torch as it would without uv.
+ifeq ($(strip $(PIP_FIND_LINKS)),)
+INSTALL_TORCH := $(PYTHON) -m pip install --quiet "torch==$(TORCH_VERSION)"
+else
+INSTALL_TORCH := $(UV_INSTALL) $(addprefix --find-links ,$(PIP_FIND_LINKS)) "torch==$(TORCH_VERSION)"
+endif
+
 $(STAMP): pyproject.toml
 	test -x $(PYTHON) || python3 -m venv $(VENV)
-	$(PYTHON) -m pip install --quiet "torch==$(TORCH_VERSION)"
-	$(PYTHON) -m pip install --quiet -e ".[dev,sweeps]"
-	$(PYTHON) -m pip install --quiet --no-deps "hydra-optuna-sweeper==$(OPTUNA_SWEEPER_VERSION)"
+	$(PYTHON) -m pip install --quiet "uv==$(UV_VERSION)"
+	$(INSTALL_TORCH)
+	$(UV_INSTALL) -e ".[dev,sweeps]"
+	$(UV_INSTALL) --no-deps "hydra-optuna-sweeper==$(OPTUNA_SWEEPER_VERSION)"
 	$(PYTHON) -m compileall -q rlcore envs  # bytecode, also where PYTHONDONTWRITEBYTECODE is set
 	touch $(STAMP)
 
