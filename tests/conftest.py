@@ -33,6 +33,15 @@ def train(run_dir: Path, *overrides: str, check: bool = True) -> subprocess.Comp
     return result
 
 
+def train_in_process(run_dir: Path, *overrides: str) -> None:
+    """The run ``train`` makes, through the Python API (``rlcore.train``) in this process: the same
+    run directory and numbers (tests/test_front_door.py checks both ways against each other),
+    without a new interpreter's start-up of about 2.5 s. For the tests of what a run learns."""
+    import rlcore
+
+    rlcore.train(*FAST, *overrides, run_dir=run_dir)
+
+
 def compose_train(*overrides: str):
     """The config ``train.py`` would compose for these overrides (no ``hydra`` node), in-process."""
     from hydra import compose, initialize_config_dir

@@ -19,7 +19,7 @@ from rlcore.episode import Episode
 from rlcore.likelihood import score_vectors
 from rlcore.rollout import Rollouts, RolloutTask
 
-from .conftest import evaluate, evaluate_script, read_summary, train
+from .conftest import evaluate, evaluate_script, read_summary, train_in_process
 
 
 def make(**kwargs) -> gym.Env:
@@ -158,14 +158,14 @@ def test_the_far_demonstration_does_not_bring_the_ball_to_the_rim_from_the_noisy
 
 
 def test_power_learns_to_catch_from_4_of_5_noisy_starts(run_dir):
-    train(run_dir, "experiment=power_ball_in_cup_noisy", "seed=4", "trainer.max_episodes=40")
+    train_in_process(run_dir, "experiment=power_ball_in_cup_noisy", "seed=4", "trainer.max_episodes=40")
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"not caught from 4 of 5 noisy starts in 40 rollouts: {summary}"
     assert summary["final_eval_return"] > 0.78 * 0.8  # the passes of at least 4 of 5 inside the cup's walls
 
 
 def test_power_catches_the_ball_and_evaluate_replays_it(run_dir):
-    train(run_dir, "experiment=power_ball_in_cup", "seed=0", "trainer.max_episodes=40")
+    train_in_process(run_dir, "experiment=power_ball_in_cup", "seed=0", "trainer.max_episodes=40")
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"not caught within 40 rollouts: {summary}"
     assert summary["final_eval_return"] > 0.78  # the ball passed the rim inside the cup's walls
@@ -175,7 +175,7 @@ def test_power_catches_the_ball_and_evaluate_replays_it(run_dir):
 
 
 def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
-    train(run_dir, "algo=cmaes", "seed=0", "trainer.max_episodes=8", "trainer.rollout_workers=1")
+    train_in_process(run_dir, "algo=cmaes", "seed=0", "trainer.max_episodes=8", "trainer.rollout_workers=1")
     evaluation = evaluate("--run-dir", str(run_dir), "--episodes", "5")
     assert evaluation["episodes"] == 5 and len(evaluation["results"]) == 5
     # the trainer's last evaluation, replayed from the checkpoint: the same start states and returns

@@ -15,7 +15,7 @@ from rlcore.envs.bicycle import ACTIONS, FALL_ANGLE, BicycleEnv, L, steer_into_t
 from rlcore.errors import ConfigError
 from rlcore.features import BicycleFeatures
 
-from .conftest import read_summary, train
+from .conftest import read_summary, train_in_process
 
 
 def ride(env: gym.Env, policy, seed: int, max_steps: int) -> tuple[int, bool, bool]:
@@ -191,7 +191,7 @@ def test_the_bicycle_features_need_the_bicycles_observations():
 
 
 def test_nfq_acts_on_the_bicycles_float64_observations(run_dir):
-    train(
+    train_in_process(
         run_dir,
         "algo=nfq",
         "env=bicycle",

@@ -27,7 +27,7 @@ from rlcore.errors import ConfigError
 from rlcore.run import build
 from rlcore.trainer import EVAL_SEED_OFFSET
 
-from .conftest import ROOT, read_summary, train
+from .conftest import ROOT, read_summary, train, train_in_process
 
 TINY_CMAES = ["algo=cmaes", "trainer.max_episodes=16", "trainer.rollout_workers=1", "trainer.progress=false"]
 
@@ -124,6 +124,30 @@ def test_train_then_load_replays_the_final_evaluation(overrides, tmp_path):
     experiment, _ = rlcore.api.load_run(str(result.run_dir))  # a str path as well as a Path
     returns = greedy_returns(policy, experiment, experiment.trainer.eval_episodes)
     assert np.mean(returns) == pytest.approx(result.summary["final_eval_return"], abs=1e-9)
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        ["algo=cmaes", "trainer.max_episodes=24", "trainer.rollout_workers=1"],  # numpy, cma
+        ["experiment=nfq_cartpole", "algo.q_iterations=2", "algo.max_epochs=20", "trainer.max_episodes=20"],  # torch
+    ],
+    ids=["episodic", "step-based"],
+)
+def test_the_api_makes_the_cli_run_number_for_number(overrides, tmp_path):
+    """The learning tests run through the API in their own process (conftest.train_in_process),
+    users and the benchmarks through the CLI: the same seed gives the same run either way."""
+    train(tmp_path / "cli", *overrides, "seed=2")
+    train_in_process(tmp_path / "api", *overrides, "seed=2")
+    keys = ("episodes_to_solve", "total_episodes", "total_steps", "final_eval_return")
+    cli, api = read_summary(tmp_path / "cli"), read_summary(tmp_path / "api")
+    assert {k: api[k] for k in keys} == {k: cli[k] for k in keys}
+
+    def learning_rows(run_dir):
+        rows = (run_dir / "metrics.csv").read_text().splitlines()
+        return [row for row in rows if ",time/fps," not in row]  # the one wall-clock metric
+
+    assert learning_rows(tmp_path / "api") == learning_rows(tmp_path / "cli")
 
 
 def test_train_takes_keyword_overrides_and_resumes_nothing_twice(tmp_path):

@@ -12,7 +12,7 @@ from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 from rlcore.envs.standup_swing import SWING
 from rlcore.provenance import ROOT
 
-from .conftest import evaluate, logged, read_summary, train
+from .conftest import evaluate, logged, read_summary, train_in_process
 
 
 def make_learner(**overrides) -> Hierarchical:
@@ -135,7 +135,7 @@ def test_a_demonstration_bootstraps_the_swing(tmp_path):
         ("hierarchical_standup_demo", ["algo.demonstration_trials=10"]),
     ):
         run_dir = tmp_path / experiment
-        train(
+        train_in_process(
             run_dir, f"experiment={experiment}", *overrides, "trainer.max_episodes=20", "seed=0",
             "trainer.eval_success_threshold=1.0",  # all 5 starts, not the preset's 4
         )  # fmt: skip
@@ -147,7 +147,7 @@ def test_a_demonstration_bootstraps_the_swing(tmp_path):
 def test_evaluate_replays_the_final_evaluation_of_the_demonstrated_learner(run_dir):
     """scripts/evaluate.py starts every greedy episode as the trainer does (a fresh first sub-goal):
     from the checkpoint of a solved run, the same 5 successes and returns."""
-    train(
+    train_in_process(
         run_dir, "experiment=hierarchical_standup_demo", "trainer.max_episodes=10", "seed=0",
         "trainer.eval_success_threshold=1.0",
     )  # fmt: skip
@@ -163,7 +163,7 @@ def test_from_scratch_stands_up_from_one_of_the_five_starts_within_100_trials(ru
     noisy evaluation starts. From scratch this happens on 4 of seeds 0-9 within 300 trials (after
     45, 245, 260 and 300); seed 3 is the one that gets there within this budget. The benchmark
     measures the stand-up's target, 4 of the 5 starts."""
-    train(
+    train_in_process(
         run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=100", "trainer.eval_success_threshold=0.2",
         "trainer.rollout_workers=1", "seed=3",
     )  # fmt: skip
@@ -177,7 +177,7 @@ def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
     Sitting still for the 5 s would return about 102 (Y / L = 0.41 at each of 250 steps); a mean
     greedy return above 120 needs the robot risen for much of the episode. It does not yet stand
     for the required 3 s on all 5 evaluation starts within this budget (see the benchmark)."""
-    train(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=250", "seed=0")
+    train_in_process(run_dir, "experiment=hierarchical_standup", "trainer.max_episodes=250", "seed=0")
     evals = logged(run_dir, "eval/mean_reward")
     assert evals[0] < 20  # falls within about 50 steps
     assert max(evals) > 120

@@ -11,7 +11,7 @@ import csv
 import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from .conftest import read_summary, train
+from .conftest import read_summary, train, train_in_process
 
 SB3_TAGS = {
     "rollout/ep_rew_mean",
@@ -72,8 +72,8 @@ def eval_rows(run_dir) -> list[tuple[int, float]]:
 )
 def test_evaluations_that_stop_at_failure_solve_at_the_same_episode(tmp_path, overrides):
     full, short = tmp_path / "full", tmp_path / "short"
-    train(full, *overrides)
-    train(short, *overrides, "trainer.eval_stop_at_failure=true")
+    train_in_process(full, *overrides)
+    train_in_process(short, *overrides, "trainer.eval_stop_at_failure=true")
     solved, solved_short = read_summary(full), read_summary(short)
     for key in ("episodes_to_solve", "total_episodes", "total_steps", "final_eval_return"):
         assert solved_short[key] == solved[key] and solved[key] is not None
@@ -86,7 +86,7 @@ def test_evaluations_that_stop_at_failure_solve_at_the_same_episode(tmp_path, ov
 @pytest.mark.slow
 def test_a_success_threshold_solves_at_the_first_evaluation_that_reaches_it(tmp_path):
     overrides = ["algo=cmaes", "trainer.rollout_workers=1", "seed=2"]  # 1 of 5 starts balanced an iteration early
-    train(tmp_path / "all", *overrides)
+    train_in_process(tmp_path / "all", *overrides)
     with (tmp_path / "all" / "metrics.csv").open() as rows:
         rates = [
             (int(r["episodes"]), float(r["value"])) for r in csv.DictReader(rows) if r["tag"] == "eval/success_rate"
@@ -95,7 +95,7 @@ def test_a_success_threshold_solves_at_the_first_evaluation_that_reaches_it(tmp_
     assert first_at_20 < read_summary(tmp_path / "all")["episodes_to_solve"]  # some start failed there
     for stop_at_failure in ("false", "true"):
         run_dir = tmp_path / f"threshold-{stop_at_failure}"
-        train(
+        train_in_process(
             run_dir, *overrides, "trainer.eval_success_threshold=0.2", f"trainer.eval_stop_at_failure={stop_at_failure}"
         )
         assert read_summary(run_dir)["episodes_to_solve"] == first_at_20

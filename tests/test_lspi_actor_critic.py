@@ -11,7 +11,7 @@ from rlcore.algos.lspi import lstdq
 from rlcore.errors import ConfigError
 from rlcore.features import RBFFeatures
 
-from .conftest import read_summary, train
+from .conftest import read_summary, train_in_process
 
 
 def test_rbf_features_have_one_column_per_centre_and_peak_at_their_centre():
@@ -61,13 +61,13 @@ def test_lstdq_weights_are_the_fixed_point_of_the_projected_bellman_backup():
 
 
 def test_lspi_balances_the_pole_from_1000_random_episodes(run_dir):
-    train(run_dir, "experiment=lspi_cartpole", "seed=1")
+    train_in_process(run_dir, "experiment=lspi_cartpole", "seed=1")
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] == 1000, summary
 
 
 def test_actor_critic_balances_the_pole_within_100_episodes(run_dir):
-    train(run_dir, "experiment=actor_critic_cartpole", "seed=13", "trainer.max_episodes=100")
+    train_in_process(run_dir, "experiment=actor_critic_cartpole", "seed=13", "trainer.max_episodes=100")
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, summary
 

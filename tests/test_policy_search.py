@@ -12,7 +12,7 @@ from rlcore.algos.fd import regression_gradient
 from rlcore.networks import mlp
 from rlcore.rollout import Exploration, PolicyLayout, Rollouts, RolloutTask
 
-from .conftest import read_summary, train
+from .conftest import read_summary, train_in_process
 
 
 def test_fd_regression_recovers_the_gradient_despite_an_offset():
@@ -100,7 +100,9 @@ def test_a_run_starts_no_more_rollout_processes_than_it_has_cpus():
 )
 def test_policy_search_balances_the_pole_with_a_linear_policy(run_dir, algo, seed, budget):
     # One rollout process: the same episodes as two (test_batched_and_sequential_rollouts_...), without their start-up
-    train(run_dir, f"algo={algo}", f"seed={seed}", f"trainer.max_episodes={budget}", "trainer.rollout_workers=1")
+    train_in_process(
+        run_dir, f"algo={algo}", f"seed={seed}", f"trainer.max_episodes={budget}", "trainer.rollout_workers=1"
+    )
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"{algo} not solved within {budget} episodes: {summary}"
     assert summary["final_eval_return"] > 500

@@ -14,7 +14,7 @@ import torch
 from rlcore.buffer import TransitionBuffer
 from rlcore.networks import Standardizer
 
-from .conftest import logged, read_summary, train
+from .conftest import logged, read_summary, train_in_process
 
 
 @pytest.mark.slow
@@ -22,7 +22,7 @@ def test_nfq_preset_learns_to_bring_the_pole_up(run_dir):
     """Within 15 episodes a greedy evaluation earns more than a hanging or spinning pole can (about
     300): the pole comes up and stays up for a while. Seed 0 earns 441 at episode 15 and solves the
     task at episode 40; the benchmark (experiment=nfq_swingup, 10 seeds) measures the solve."""
-    train(run_dir, "experiment=nfq_swingup", "seed=0", "trainer.max_episodes=15")
+    train_in_process(run_dir, "experiment=nfq_swingup", "seed=0", "trainer.max_episodes=15")
     assert read_summary(run_dir)["task"] == "swingup"
     evaluations = logged(run_dir, "eval/mean_reward")
     assert max(evaluations) > 350, f"greedy returns: {evaluations}"
@@ -30,12 +30,12 @@ def test_nfq_preset_learns_to_bring_the_pole_up(run_dir):
 
 @pytest.mark.slow
 def test_nfqca_preset_learns_to_swing_the_pole(run_dir):
-    """Within 10 episodes the greedy actor pumps energy into the swing: it earns more than 200, where
+    """Within 5 episodes the greedy actor pumps energy into the swing: it earns more than 200, where
     an untrained one earns 0-1 (seeds 1000-1009). Seed 1008 earns 258 at episode 5 and 285 at
     episode 10, and solves the task at episode 20 in the benchmark (experiment=nfqca_swingup, seeds
-    1000-1009), which measures the solve; seed 0 needs 25 episodes to pass 200, at 3.5 times the
-    cost (the fits grow with the data up to 10000 transitions)."""
-    train(run_dir, "experiment=nfqca_swingup", "seed=1008", "trainer.max_episodes=10")
+    1000-1009), which measures the solve; seed 0 needs 25 episodes to pass 200. The fits grow with
+    the data up to 10000 transitions, so 5 episodes cost about a third of 10."""
+    train_in_process(run_dir, "experiment=nfqca_swingup", "seed=1008", "trainer.max_episodes=5")
     assert read_summary(run_dir)["task"] == "swingup"
     evaluations = logged(run_dir, "eval/mean_reward")
     assert max(evaluations) > 200, f"greedy returns: {evaluations}"
