@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 import torch
 
-from .conftest import ROOT, compose_train, evaluate_script, read_summary, train, train_command
+from .conftest import ROOT, compose_train, evaluate_script, read_summary, train, train_command, train_in_process
 
 SHORT = ["algo=cmaes", "trainer.max_episodes=24", "trainer.rollout_workers=1"]
 
@@ -59,7 +59,7 @@ def test_a_second_process_in_the_same_run_dir_is_refused(run_dir):
     finally:
         first.kill()
         first.wait()
-    assert train(run_dir, "algo=cmaes", "trainer.max_episodes=24", check=False).returncode != 2  # the lock went
+    train_in_process(run_dir, "algo=cmaes", "trainer.max_episodes=24")  # the lock went: it resumes
 
 
 @pytest.mark.parametrize("damage", ["truncated", "garbage"])

@@ -135,8 +135,9 @@ def test_train_then_load_replays_the_final_evaluation(overrides, tmp_path):
     ids=["episodic", "step-based"],
 )
 def test_the_api_makes_the_cli_run_number_for_number(overrides, tmp_path):
-    """The learning tests run through the API in their own process (conftest.train_in_process),
-    users and the benchmarks through the CLI: the same seed gives the same run either way."""
+    """Same seed, same numbers: in two processes, and whether the run starts from the CLI (users,
+    the benchmarks) or from the API in a process that has run other tests before (the learning
+    tests, conftest.train_in_process)."""
     train(tmp_path / "cli", *overrides, "seed=2")
     train_in_process(tmp_path / "api", *overrides, "seed=2")
     keys = ("episodes_to_solve", "total_episodes", "total_steps", "final_eval_return")

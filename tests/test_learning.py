@@ -28,9 +28,9 @@ SB3_TAGS = {
 @pytest.mark.parametrize(
     "overrides,budget,loss_tags",
     [
-        # seed 2 solves at 50 episodes and seed 4 at 10 on a 2-core AMD EPYC (seed 0: 70 and 95, at 1.7
-        # and 9 times the cost); the budgets leave room for another machine's rounding
-        (["experiment=nfq_cartpole", "seed=2"], 100, {"train/q_loss"}),
+        # seed 8 solves at 25 episodes and seed 4 at 10 on a 2-core AMD EPYC (seed 0: 145 and 120, at
+        # about 18 and 26 times the training time); the budgets leave room for another machine's rounding
+        (["experiment=nfq_cartpole", "seed=8"], 60, {"train/q_loss"}),
         (["algo=nfqca", "seed=4"], 150, {"train/critic_loss", "train/actor_loss"}),
     ],
     ids=["nfq", "nfqca"],

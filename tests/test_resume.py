@@ -78,14 +78,6 @@ def uninterrupted(tmp_path_factory) -> Path:
     return run_dir
 
 
-def test_same_seed_gives_identical_results(uninterrupted, tmp_path):
-    again = tmp_path / "again"
-    train(again, *SHORT_RUN)
-    first, second = read_summary(uninterrupted), read_summary(again)
-    assert {k: first[k] for k in RESULT_KEYS} == {k: second[k] for k in RESULT_KEYS}
-    assert scalars(uninterrupted)["eval/mean_reward"] == scalars(again)["eval/mean_reward"]
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGKILL, signal.SIGINT], ids=["kill-9", "ctrl-c"])
 def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path, sig):
