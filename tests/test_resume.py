@@ -230,6 +230,10 @@ RESUME_SETTINGS = {
 }
 
 
+# NFQ's and NFQCA's fits are most of their tests' time; how many there are changes nothing a checkpoint holds
+FEWER_FITS = {"nfq": ["algo.q_iterations=3"], "nfqca": ["algo.q_iterations=3"]}
+
+
 def test_every_learner_is_covered_by_the_resume_test():
     from rlcore.algos import ALGORITHMS
 
@@ -243,7 +247,8 @@ def test_every_learner_resumes_exactly_from_its_checkpoint(name, tmp_path):
     from rlcore.run import run
 
     def config(episodes: int):
-        settings = [*RESUME_SETTINGS[name], f"trainer.max_episodes={episodes}", "trainer.eval_every=1"]
+        settings = [*RESUME_SETTINGS[name], *FEWER_FITS.get(name, []), f"trainer.max_episodes={episodes}"]
+        settings.append("trainer.eval_every=1")
         settings += ["trainer.stop_when_solved=false", "trainer.progress=false", "trainer.rollout_workers=1", "seed=5"]
         return compose_train(*settings)
 

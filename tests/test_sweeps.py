@@ -45,48 +45,6 @@ def assert_real_png(path: Path) -> None:
 
 
 @pytest.mark.slow
-def test_joblib_multirun_then_aggregate_plot_and_skip_finished(tmp_path):
-    sweep = tmp_path / "sweep"
-    train_multirun(sweep, "-m", "algo=cmaes,fd", "seed=0,1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *TINY)
-
-    jobs = job_dirs(sweep)
-    assert [j.name.split(",")[:2] for j in jobs] == [
-        ["algo=cmaes", "seed=0"],
-        ["algo=cmaes", "seed=1"],
-        ["algo=fd", "seed=0"],
-        ["algo=fd", "seed=1"],
-    ]
-    for job in jobs:  # one TensorBoard run per job, named by its overrides, with its hparams
-        summary = json.loads((job / "summary.json").read_text())
-        assert summary["algo"] == job.name.split(",")[0].removeprefix("algo=")
-        (events,) = job.glob("events.out.tfevents.*")
-        accumulator = EventAccumulator(str(events))
-        accumulator.Reload()
-        assert "_hparams_/session_start_info" in accumulator.PluginTagToContent("hparams")
-        assert "eval/mean_reward" in accumulator.Tags()["scalars"]
-
-    out = tmp_path / "table"
-    script("scripts/aggregate.py", str(sweep), "--group-by", "algo", "--out", str(out))
-    results = json.loads((out / "results.json").read_text())
-    assert [m["method"] for m in results["methods"]] == ["cmaes", "fd"]
-    assert all(m["runs"] == 2 for m in results["methods"])
-    assert "| cmaes | 2 |" in (out / "results.md").read_text()
-    assert_real_png(out / "episodes_to_solve.png")
-
-    curves = tmp_path / "curves.png"
-    printed = script("scripts/plot.py", str(sweep), "--group-by", "algo", "--out", str(curves)).stdout
-    assert "4 runs in 2 groups" in printed
-    assert_real_png(curves)
-
-    stamps = {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
-    rerun = train_multirun(
-        sweep, "-m", "algo=cmaes,fd", "seed=0,1", "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *TINY
-    )
-    assert rerun.stdout.count("has finished already") == 4
-    assert stamps == {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
-
-
-@pytest.mark.slow
 def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
     sweep = tmp_path / "sweep"
     overrides = ["-m", "hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]
@@ -111,7 +69,11 @@ def storage(sweep: Path) -> str:
     return f"sqlite:///{sweep / 'optuna.db'}"
 
 
-def test_the_papers_variants_through_the_bocsi_csato_preset_and_aggregate(tmp_path):
+@pytest.mark.slow
+def test_the_papers_variants_through_joblib_then_aggregate_plot_and_skip_finished(tmp_path):
+    """The Bocsi & Csato preset's two paper variants x 2 seeds on the pole-balancing car, two jobs at a
+    time through the joblib launcher; then its tables, box plots and curves; then the same command
+    again, which finds every run finished."""
     sweep = tmp_path / "sweep"
     budget = ["trainer.max_episodes=20", "trainer.eval_episodes=1", f"hydra.sweep.dir={sweep}"]
     overrides = ["experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "env=polecar", "seed=1000,1001"]
@@ -125,6 +87,11 @@ def test_the_papers_variants_through_the_bocsi_csato_preset_and_aggregate(tmp_pa
         assert (config["algo"]["name"], config["algo"]["step"]) == expected
         assert config["algo"]["exploration"] == "gaussian" and config["trainer"]["stop_when_converged"]
         assert "episodes_to_converge" in json.loads((job / "summary.json").read_text())
+        (events,) = job.glob("events.out.tfevents.*")  # one TensorBoard run per job, with its hparams
+        accumulator = EventAccumulator(str(events))
+        accumulator.Reload()
+        assert "_hparams_/session_start_info" in accumulator.PluginTagToContent("hparams")
+        assert "eval/mean_reward" in accumulator.Tags()["scalars"]
     out = tmp_path / "table"
     for metric in ("episodes_to_solve", "episodes_to_converge"):
         script("scripts/aggregate.py", str(sweep), "--group-by", "bocsi_csato", "--metric", metric, "--out", str(out))
@@ -140,3 +107,13 @@ def test_the_papers_variants_through_the_bocsi_csato_preset_and_aggregate(tmp_pa
         assert (pair["a"], pair["b"]) == ("ng_gaussian", "vp_plain")
         assert "IQM (failures at budget) [95% CI]" in (out / f"{stem}.md").read_text()
         assert_real_png(out / f"{metric}.png")
+
+    curves = tmp_path / "curves.png"
+    printed = script("scripts/plot.py", str(sweep), "--group-by", "bocsi_csato", "--out", str(curves)).stdout
+    assert "4 runs in 2 groups" in printed
+    assert_real_png(curves)
+
+    stamps = {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
+    rerun = train_multirun(sweep, "-m", *overrides, *budget)
+    assert rerun.stdout.count("has finished already") == 4
+    assert stamps == {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
