@@ -14,10 +14,18 @@ TEST_PROCESSES ?= 2
 
 setup: $(STAMP)
 
-# uv installs what pip would, unpacking and compiling in parallel: the set-up takes about half as long.
+# uv installs what pip would, in parallel: the set-up takes about half as long.
 UV_VERSION ?= 0.13.15
 UV := $(VENV)/bin/uv
-UV_INSTALL := $(UV) pip install --quiet --python $(PYTHON) --compile-bytecode
+UV_INSTALL := $(UV) pip install --quiet --python $(PYTHON)
+# Python's bytecode is written when a module is first imported, not for all 11000 files of the venv
+# up front (which took longer than the rest of the set-up); also where the environment sets
+# PYTHONDONTWRITEBYTECODE, which would make every process compile its imports anew.
+unexport PYTHONDONTWRITEBYTECODE
+# What a run, the scripts and the tests import, compiled once at set-up for commands started
+# outside make where PYTHONDONTWRITEBYTECODE is set.
+WARM_IMPORTS := rlcore.cli, rlcore.api, rlcore.envs, torch.utils.tensorboard, scipy.stats, matplotlib.pyplot, \
+	optuna, hydra_plugins.hydra_joblib_launcher.joblib_launcher, pytest, xdist
 # The CPU build of torch lies where pip's find-links point (PIP_FIND_LINKS); uv looks there only when
 # told. Where it is not set, pip installs torch as it would without uv.
 ifeq ($(strip $(PIP_FIND_LINKS)),)
@@ -32,7 +40,7 @@ $(STAMP): pyproject.toml
 	$(INSTALL_TORCH)
 	$(UV_INSTALL) -e ".[dev,sweeps]"
 	$(UV_INSTALL) --no-deps "hydra-optuna-sweeper==$(OPTUNA_SWEEPER_VERSION)"
-	$(PYTHON) -m compileall -q rlcore envs  # bytecode, also where PYTHONDONTWRITEBYTECODE is set
+	$(PYTHON) -c "import $(WARM_IMPORTS)"
 	touch $(STAMP)
 
 train: $(STAMP)
