@@ -9,8 +9,11 @@ not rows -- garbage, a line cut off by a kill -- are dropped then).
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import os
+import signal
+import threading
 from pathlib import Path
 
 from torch.utils.tensorboard import SummaryWriter
@@ -27,6 +30,29 @@ def _step(row: dict) -> int | None:
         return int(row["step"])
     except (TypeError, ValueError, KeyError):
         return None
+
+
+@contextlib.contextmanager
+def interrupts_held():
+    """Ctrl-C and SIGTERM (which rlcore turns into a Ctrl-C) take effect once the block has run.
+
+    TensorBoard's writer hands each event to a thread through a queue. A KeyboardInterrupt raised
+    inside that queue's ``put`` can lose the wake-up of the waiting thread, and the run's closing
+    writer then hung for up to the writer's flush period of 120 s (1 in 50 interrupts seen here).
+    """
+    if threading.current_thread() is not threading.main_thread():  # handlers belong to the main thread
+        yield
+        return
+    received = []
+    held = (signal.SIGINT, signal.SIGTERM)
+    previous = {signum: signal.signal(signum, lambda signum, frame: received.append(signum)) for signum in held}
+    try:
+        yield
+    finally:
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)
+        for signum in received:  # delivered again, now to the handler it was meant for
+            signal.raise_signal(signum)
 
 
 class RunLogger:
@@ -52,19 +78,23 @@ class RunLogger:
     def log_hparams(self, hparam_dict: dict, metric_names: list[str]) -> None:
         """Hyperparameters into this same run (not a separate one), for TensorBoard's HPARAMS tab."""
         experiment, start, end = hparams(hparam_dict, {name: 0.0 for name in metric_names})
-        for summary in (experiment, start, end):
-            self.writer.file_writer.add_summary(summary)
+        with interrupts_held():
+            for summary in (experiment, start, end):
+                self.writer.file_writer.add_summary(summary)
 
     def log(self, step: int, episodes: int, metrics: dict[str, float]) -> None:
-        for tag, value in metrics.items():
-            self.writer.add_scalar(tag, value, step)
-            self.csv.writerow((step, episodes, tag, repr(float(value))))
+        with interrupts_held():
+            for tag, value in metrics.items():
+                self.writer.add_scalar(tag, value, step)
+                self.csv.writerow((step, episodes, tag, repr(float(value))))
 
     def flush(self) -> None:
         """Make everything logged so far survive a kill; called before each checkpoint."""
-        self.writer.flush()
-        self.csv_file.flush()
+        with interrupts_held():
+            self.writer.flush()
+            self.csv_file.flush()
 
     def close(self) -> None:
-        self.writer.close()
-        self.csv_file.close()
+        with interrupts_held():
+            self.writer.close()
+            self.csv_file.close()

@@ -129,3 +129,31 @@ def test_a_submitit_job_shares_its_rollouts_with_workers_and_leaves_no_process(t
     assert len(jobs) == 1 and (jobs[0] / "summary.json").exists() and (sweep / ".submitit").is_dir()
     assert "rollouts shared from now on with 1 worker process(es)" in (jobs[0] / "train.log").read_text()
     assert wait_until_gone(tag) == []
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["ctrl-c", "sigterm"])
+def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tmp_path, sig):
+    """A KeyboardInterrupt inside TensorBoard's queue could leave its writer thread unwoken and the
+    run's close hanging: while the logger writes, Ctrl-C and SIGTERM wait, then stop the run."""
+    from rlcore.cli import interrupt
+    from rlcore.logger import RunLogger
+
+    previous = signal.signal(signal.SIGTERM, interrupt)  # as rlcore-train sets it
+    logger = RunLogger(tmp_path, resume_step=None)
+    metrics = {"first": 1.0, "second": 2.0}
+
+    class SignalOnFirstValue(dict):
+        def items(self):
+            for position, item in enumerate(metrics.items()):
+                if position == 1:
+                    os.kill(os.getpid(), sig)  # arrives between the two metrics
+                yield item
+
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            logger.log(1, 1, SignalOnFirstValue())
+        logger.close()  # returns at once
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    rows = (tmp_path / "metrics.csv").read_text().splitlines()
+    assert rows[1:] == ["1,1,first,1.0", "1,1,second,2.0"]  # both written: the interrupt waited
