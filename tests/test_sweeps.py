@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import os
+import runpy
 import subprocess
 import sys
 from pathlib import Path
+from unittest import mock
 
 import numpy as np
 import optuna
@@ -32,10 +36,12 @@ def job_dirs(sweep_dir: Path) -> list[Path]:
     return sorted(p for p in sweep_dir.iterdir() if p.is_dir() and not p.name.startswith("."))
 
 
-def script(*args: str) -> subprocess.CompletedProcess:
-    result = subprocess.run([sys.executable, *args], cwd=ROOT, capture_output=True, text=True)
-    assert result.returncode == 0, result.stderr
-    return result
+def script(path: str, *args: str) -> str:
+    """``python <path> *args`` in this process (its imports are this process's already); its stdout."""
+    stdout = io.StringIO()
+    with mock.patch.object(sys, "argv", [path, *args]), contextlib.redirect_stdout(stdout):
+        runpy.run_path(str(ROOT / path), run_name="__main__")
+    return stdout.getvalue()
 
 
 def assert_real_png(path: Path) -> None:
@@ -109,7 +115,7 @@ def test_the_papers_variants_through_joblib_then_aggregate_plot_and_skip_finishe
         assert_real_png(out / f"{metric}.png")
 
     curves = tmp_path / "curves.png"
-    printed = script("scripts/plot.py", str(sweep), "--group-by", "bocsi_csato", "--out", str(curves)).stdout
+    printed = script("scripts/plot.py", str(sweep), "--group-by", "bocsi_csato", "--out", str(curves))
     assert "4 runs in 2 groups" in printed
     assert_real_png(curves)
 
