@@ -12,10 +12,11 @@ trajectory is not settled at any of these time steps.
 
 The open-loop sequences drive the cart-pole into its end stops and let the pole fall for seconds,
 which the balance task never does: it ends when the pole passes 12 degrees or the cart leaves the
-rail. A second measure follows the balance task's own trajectories (``measure_balance_task``): 20
-starts, each under a state feedback that balances for the whole 20 s (with and without noise on
-its force, each setting closing the loop itself) and under random and zero forces until the
-reference's episode ends; the errors are the largest over every control step.
+rail. A second measure follows the balance task's own trajectories (``measure_balance_task``), on
+the cart-pole and on the pole-balancing car: 20 starts, each under a state feedback that balances
+for the whole 20 s (with and without noise on its force, each setting closing the loop itself)
+and under random and zero forces until the reference's episode ends; the errors are the largest
+over every control step.
 
 A setting is within tolerance when, in every case (start x sequence) and at both horizons, its
 error is at most 1e-3 for positions (1 mm, 1 mrad) and 1e-2 for velocities where the reference
@@ -156,33 +157,45 @@ def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds
     return rows
 
 
-BALANCE_SETTINGS = [0.002, 0.005, 0.01, 0.02]  # RK4 time steps (s) within the balance task
-BALANCE_REFERENCE = 0.0005
+BALANCE_REFERENCE = 0.0005  # s: the reference's time step, with the robot's integrator
+# robot: (env id, env kwargs, integrator, candidate time steps (s)); the env's own setting is among them
+BALANCE_TASKS = {
+    "cartpole": ("rlcore/CartPole-v0", {"task": "balance"}, "RK4", [0.002, 0.005, 0.01, 0.02]),
+    "polecar": ("rlcore/PoleCar-v0", {}, "implicitfast", [0.002, 0.004, 0.005, 0.01, 0.02]),
+}
+
+
+ENV_SETTINGS = {
+    "cartpole": "RK4 at 20 ms, one step per action (`envs/cartpole.py`, `PHYSICS`)",
+    "polecar": "implicitfast at 2 ms, 10 steps per action (`envs/assets/polecar.xml`)",
+}
 
 
 def balance_feedback(state: np.ndarray) -> float:
-    """A hand-tuned state feedback (the env tests' lqr_like_controller) that balances the pole."""
+    """A hand-tuned state feedback (the env tests' lqr_like_controller) that balances the pole,
+    on the cart-pole and on the car alike."""
     x, theta, x_dot, theta_dot = state
     return (1.0 * x + 30.0 * theta + 2.0 * x_dot + 6.0 * theta_dot) / 10.0
 
 
-def balance_episode(env: gym.Env, timestep: float, start: int, forces) -> np.ndarray:
-    """States [x, theta, x_dot, theta_dot] after each control step of one balance episode;
+def balance_episode(env: gym.Env, integrator: str, timestep: float, start: int, forces) -> np.ndarray:
+    """Observations [x, theta, x_dot, theta_dot] after each control step of one balance episode;
     ``forces(step, state)`` gives the normalised force (clipped to [-1, 1])."""
-    configure(env, "RK4", timestep, env.unwrapped.dt)
+    configure(env, integrator, timestep, env.unwrapped.dt)
     state, _ = env.reset(seed=start)
     states = []
     for step in range(1000):
         state, _, terminated, truncated, _ = env.unwrapped.step(np.array([np.clip(forces(step, state), -1, 1)]))
-        states.append(np.r_[env.unwrapped.data.qpos, env.unwrapped.data.qvel])
+        states.append(np.asarray(state, dtype=np.float64))
         if terminated:
             break
     return np.array(states)
 
 
-def measure_balance_task(rounds: int) -> list[dict]:
-    """Errors along the balance task's own trajectories against RK4 at ``BALANCE_REFERENCE``."""
-    env = gym.make("rlcore/CartPole-v0", task="balance")
+def measure_balance_task(robot: str, rounds: int) -> list[dict]:
+    """Errors along the balance task's own trajectories against ``BALANCE_REFERENCE``."""
+    env_id, kwargs, integrator, settings = BALANCE_TASKS[robot]
+    env = gym.make(env_id, **kwargs)
     rng = np.random.default_rng(0)
     noise, random_forces = 0.5 * rng.standard_normal((20, 1000)), rng.uniform(-1, 1, (20, 1000))
     cases = {  # name: forces(start) -> forces(step, state)
@@ -191,23 +204,23 @@ def measure_balance_task(rounds: int) -> list[dict]:
         "random": lambda k: lambda step, state: random_forces[k, step],
         "zero": lambda k: lambda step, state: 0.0,
     }
-    errors = {dt: {"position": 0.0, "velocity": 0.0, "lengths_differ": 0} for dt in BALANCE_SETTINGS}
+    errors = {dt: {"position": 0.0, "velocity": 0.0, "lengths_differ": 0} for dt in settings}
     steps = 0
     for start in range(20):
         for forces in cases.values():
-            reference = balance_episode(env, BALANCE_REFERENCE, start, forces(start))
+            reference = balance_episode(env, integrator, BALANCE_REFERENCE, start, forces(start))
             steps += len(reference)
-            for dt in BALANCE_SETTINGS:
-                states = balance_episode(env, dt, start, forces(start))
+            for dt in settings:
+                states = balance_episode(env, integrator, dt, start, forces(start))
                 n = min(len(states), len(reference))
                 difference = np.abs(states[:n] - reference[:n])
                 errors[dt]["position"] = max(errors[dt]["position"], float(difference[:, :2].max()))
                 errors[dt]["velocity"] = max(errors[dt]["velocity"], float(difference[:, 2:].max()))
                 errors[dt]["lengths_differ"] += len(states) != len(reference)
-    seconds = {dt: [] for dt in BALANCE_SETTINGS}
+    seconds = {dt: [] for dt in settings}
     for _ in range(rounds):
-        for dt in BALANCE_SETTINGS:
-            configure(env, "RK4", dt, env.unwrapped.dt)
+        for dt in settings:
+            configure(env, integrator, dt, env.unwrapped.dt)
             env.reset(seed=0)
             begin = time.perf_counter()
             for _ in range(2000):
@@ -216,16 +229,16 @@ def measure_balance_task(rounds: int) -> list[dict]:
             seconds[dt].append((time.perf_counter() - begin) / 2000)
     control_period = env.unwrapped.dt
     env.close()
-    slowest = statistics.median(seconds[BALANCE_SETTINGS[0]])
+    slowest = statistics.median(seconds[settings[0]])
     return [
-        {"integrator": "RK4", "timestep_s": dt, "frame_skip": round(control_period / dt), "cases": 20 * len(cases),
+        {"integrator": integrator, "timestep_s": dt, "frame_skip": round(control_period / dt), "cases": 20 * len(cases),
          "control_steps": steps, "position_error": errors[dt]["position"], "velocity_error": errors[dt]["velocity"],
          "episode_lengths_differ": errors[dt]["lengths_differ"],
          "within_tolerance": bool(errors[dt]["position"] <= POSITION_TOLERANCE
                                   and errors[dt]["velocity"] <= VELOCITY_TOLERANCE),
          "us_per_control_step": 1e6 * statistics.median(seconds[dt]),
          "speed_up": slowest / statistics.median(seconds[dt])}
-        for dt in BALANCE_SETTINGS
+        for dt in settings
     ]  # fmt: skip
 
 
@@ -238,11 +251,11 @@ def main() -> None:
     results = {
         name: measure(env_id, kwargs, settings, args.rounds) for name, (env_id, kwargs, settings) in ROBOTS.items()
     }
-    balance = measure_balance_task(args.rounds)
+    balance = {robot: measure_balance_task(robot, args.rounds) for robot in BALANCE_TASKS}
     result = {
         **provenance(), "position_tolerance": POSITION_TOLERANCE, "velocity_tolerance": VELOCITY_TOLERANCE,
         "today_factor": TODAY_FACTOR, "reference_refinement": REFERENCE_REFINEMENT, "robots": results,
-        "balance_task": balance,
+        "balance_tasks": balance,
     }  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "integration.json").write_text(json.dumps(result, indent=2) + "\n")
@@ -271,21 +284,24 @@ def main() -> None:
                 f"| {r['velocity_error_1s']:.1e} | {r['velocity_error_5s']:.1e} | {r['us_per_control_step']:.1f} "
                 f"| {r['speed_up']:.2f}x | {r['cases_beyond_tolerance']} of {len(STARTS) * 3} |"
             )
-    lines += ["", "## cartpole, within the balance task", "",
-              f"{balance[0]['cases']} episodes from 20 starts (state feedback with and without noise, 20 s;",
-              "random and zero forces until the reference's episode ends;",
-              f"{balance[0]['control_steps']} control steps), against RK4 at {1000 * BALANCE_REFERENCE:g} ms;",
-              "the largest error over every control step. The env's setting: RK4 at 20 ms, one step per action",
-              "(`envs/cartpole.py`, `PHYSICS`).", "",
-              "| integrator | time step (ms) | frame_skip | position error | velocity error "
-              "| episode lengths that differ | within tolerance | us per control step | speed-up |",
-              "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
-    for r in balance:
-        lines.append(
-            f"| {r['integrator']} | {1000 * r['timestep_s']:g} | {r['frame_skip']} | {r['position_error']:.1e} "
-            f"| {r['velocity_error']:.1e} | {r['episode_lengths_differ']} of {r['cases']} | {r['within_tolerance']} "
-            f"| {r['us_per_control_step']:.1f} | {r['speed_up']:.2f}x |"
-        )
+    for robot, rows in balance.items():
+        integrator = BALANCE_TASKS[robot][2]
+        lines += ["", f"## {robot}, within the balance task", "",
+                  f"{rows[0]['cases']} episodes from 20 starts (state feedback with and without noise, 20 s;",
+                  "random and zero forces until the reference's episode ends;",
+                  f"{rows[0]['control_steps']} control steps), against {integrator} at "
+                  f"{1000 * BALANCE_REFERENCE:g} ms;",
+                  "the largest error in the observation [x, theta | x_dot, theta_dot] over every control step.",
+                  f"The env's setting: {ENV_SETTINGS[robot]}.", "",
+                  "| integrator | time step (ms) | frame_skip | position error | velocity error "
+                  "| episode lengths that differ | within tolerance | us per control step | speed-up |",
+                  "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+        for r in rows:
+            lines.append(
+                f"| {r['integrator']} | {1000 * r['timestep_s']:g} | {r['frame_skip']} | {r['position_error']:.1e} "
+                f"| {r['velocity_error']:.1e} | {r['episode_lengths_differ']} of {r['cases']} "
+                f"| {r['within_tolerance']} | {r['us_per_control_step']:.1f} | {r['speed_up']:.2f}x |"
+            )
     table = "\n".join(lines) + "\n"
     (args.out / "integration.md").write_text(table)
     print(table)
