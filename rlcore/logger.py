@@ -38,7 +38,7 @@ def interrupts_held():
 
     TensorBoard's writer hands each event to a thread through a queue. A KeyboardInterrupt raised
     inside that queue's ``put`` can lose the wake-up of the waiting thread, and the run's closing
-    writer then hung for up to the writer's flush period of 120 s (1 in 50 interrupts seen here).
+    writer then hung for up to the writer's flush period of 120 s (3 in 130 interrupts seen here).
     """
     if threading.current_thread() is not threading.main_thread():  # handlers belong to the main thread
         yield
