@@ -33,7 +33,7 @@ def one_error_line(result: subprocess.CompletedProcess) -> str:
 def finished_template(tmp_path_factory) -> Path:
     """One short finished run per test process, for the tests to damage copies of."""
     run_dir = tmp_path_factory.mktemp("finished") / "run"
-    train(run_dir, *SHORT)
+    train_in_process(run_dir, *SHORT)
     return run_dir
 
 

@@ -15,7 +15,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from rlcore.cli import run_job
 
-from .conftest import ROOT, compose_train, read_summary, train, train_command
+from .conftest import ROOT, compose_train, read_summary, train, train_command, train_in_process
 
 # NFQ (networks, a transition buffer, Rprop state to resume) with small fits: 2 fitted-Q iterations of at
 # most 20 epochs per update; 8 updates of 5 episodes, never stopping early.
@@ -74,7 +74,7 @@ def interrupt_after(
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory) -> Path:
     run_dir = tmp_path_factory.mktemp("uninterrupted") / "run"
-    train(run_dir, *SHORT_RUN)
+    train_in_process(run_dir, *SHORT_RUN)  # the reference; the runs under test start train.py
     return run_dir
 
 
@@ -199,7 +199,7 @@ def test_killed_hierarchical_run_resumes_with_the_same_results(tmp_path):
         "seed=3",
     ]
     uninterrupted = tmp_path / "uninterrupted"
-    train(uninterrupted, *overrides)
+    train_in_process(uninterrupted, *overrides)
     run_dir = tmp_path / "killed"
     interrupt_after(run_dir, 3, signal.SIGKILL, overrides)
     assert 3 <= iterations_in_checkpoint(run_dir) < 12, "the run should have been killed part-way"
