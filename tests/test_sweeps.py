@@ -53,7 +53,8 @@ def assert_real_png(path: Path) -> None:
 @pytest.mark.slow
 def test_optuna_sweep_stores_the_study_and_continues_it(tmp_path):
     sweep = tmp_path / "sweep"
-    overrides = ["-m", "hparams_search=cmaes_optuna", "seeds_per_job=2", *TINY]
+    # the trials one at a time, in the sweep's process: the launcher's processes are the joblib test's
+    overrides = ["-m", "hparams_search=cmaes_optuna", "hydra.launcher.n_jobs=1", "seeds_per_job=2", *TINY]
     train_multirun(sweep, *overrides, "hydra.sweeper.n_trials=3")
 
     best = yaml.safe_load((sweep / "optimization_results.yaml").read_text())
