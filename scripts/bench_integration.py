@@ -165,12 +165,6 @@ BALANCE_TASKS = {
 }
 
 
-ENV_SETTINGS = {
-    "cartpole": "RK4 at 20 ms, one step per action (`envs/cartpole.py`, `PHYSICS`)",
-    "polecar": "implicitfast at 2 ms, 10 steps per action (`envs/assets/polecar.xml`)",
-}
-
-
 def balance_feedback(state: np.ndarray) -> float:
     """A hand-tuned state feedback (the env tests' lqr_like_controller) that balances the pole,
     on the cart-pole and on the car alike."""
@@ -196,6 +190,7 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
     """Errors along the balance task's own trajectories against ``BALANCE_REFERENCE``."""
     env_id, kwargs, integrator, settings = BALANCE_TASKS[robot]
     env = gym.make(env_id, **kwargs)
+    own_timestep = float(env.unwrapped.model.opt.timestep)  # the env's own setting, before configure()
     rng = np.random.default_rng(0)
     noise, random_forces = 0.5 * rng.standard_normal((20, 1000)), rng.uniform(-1, 1, (20, 1000))
     cases = {  # name: forces(start) -> forces(step, state)
@@ -237,7 +232,7 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
          "within_tolerance": bool(errors[dt]["position"] <= POSITION_TOLERANCE
                                   and errors[dt]["velocity"] <= VELOCITY_TOLERANCE),
          "us_per_control_step": 1e6 * statistics.median(seconds[dt]),
-         "speed_up": slowest / statistics.median(seconds[dt])}
+         "speed_up": slowest / statistics.median(seconds[dt]), "env_setting": abs(dt - own_timestep) < 1e-12}
         for dt in settings
     ]  # fmt: skip
 
@@ -286,13 +281,15 @@ def main() -> None:
             )
     for robot, rows in balance.items():
         integrator = BALANCE_TASKS[robot][2]
+        (own,) = [r for r in rows if r["env_setting"]]
         lines += ["", f"## {robot}, within the balance task", "",
                   f"{rows[0]['cases']} episodes from 20 starts (state feedback with and without noise, 20 s;",
                   "random and zero forces until the reference's episode ends;",
                   f"{rows[0]['control_steps']} control steps), against {integrator} at "
                   f"{1000 * BALANCE_REFERENCE:g} ms;",
                   "the largest error in the observation [x, theta | x_dot, theta_dot] over every control step.",
-                  f"The env's setting: {ENV_SETTINGS[robot]}.", "",
+                  f"The env's setting: {integrator} at {1000 * own['timestep_s']:g} ms, "
+                  f"{own['frame_skip']} step(s) per action.", "",
                   "| integrator | time step (ms) | frame_skip | position error | velocity error "
                   "| episode lengths that differ | within tolerance | us per control step | speed-up |",
                   "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip

@@ -142,7 +142,7 @@ def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tm
     logger = RunLogger(tmp_path, resume_step=None)
     metrics = {"first": 1.0, "second": 2.0}
 
-    class SignalOnFirstValue(dict):
+    class SignalBeforeTheSecondValue(dict):
         def items(self):
             for position, item in enumerate(metrics.items()):
                 if position == 1:
@@ -151,7 +151,7 @@ def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tm
 
     try:
         with pytest.raises(KeyboardInterrupt):
-            logger.log(1, 1, SignalOnFirstValue())
+            logger.log(1, 1, SignalBeforeTheSecondValue())
         logger.close()  # returns at once
     finally:
         signal.signal(signal.SIGTERM, previous)
