@@ -91,7 +91,7 @@ peers: $(STAMP)
 
 # The Bocsi & Csato comparison (experiments/bocsi_csato_pole_balancing/): 7 methods x 80 seeds x 2
 # robots on both cores, then per robot its tables and box plots (episodes to solve, episodes to
-# converge). Rerunning skips the finished runs.
+# converge) and its learning curves (training episode length). Rerunning skips the finished runs.
 BOCSI := experiments/bocsi_csato_pole_balancing
 BOCSI_ORDER := ql,fd,vp,vp_plain,ng,ng_gaussian,ea
 bocsi-csato: $(STAMP)
@@ -99,8 +99,10 @@ bocsi-csato: $(STAMP)
 	for robot in cartpole polecar; do \
 		for metric in episodes_to_solve episodes_to_converge; do \
 			$(PYTHON) scripts/aggregate.py $(BOCSI)/runs/*,env=$$robot,* --group-by bocsi_csato --order $(BOCSI_ORDER) \
-				--metric $$metric --out $(BOCSI)/$$robot --title "$$robot: $$metric, 80 seeds per method" || exit 1; \
+				--metric $$metric --out $(BOCSI)/$$robot --title "$$robot: $$metric" || exit 1; \
 		done; \
+		$(PYTHON) scripts/plot.py $(BOCSI)/runs/*,env=$$robot,* --tag rollout/ep_len_mean --group-by bocsi_csato \
+			--out $(BOCSI)/$$robot/learning_curves.png || exit 1; \
 	done
 
 clean:
