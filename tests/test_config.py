@@ -268,6 +268,7 @@ BAD_INPUT = [
         "algo.demonstration_trials=5 is not allowed; 0 without a demonstration",
     ),
     (["experiment=hierarchical_standup_demo", "algo.demonstration_trials=-1"], "demonstration_trials >= 0"),
+    (["experiment=hierarchical_standup", "algo.return_probability=1.5"], "0 <= return_probability <= 1"),
     (
         ["experiment=hierarchical_standup", "algo.balance_index=9"],
         "algo.balance_index=9 is not allowed; the observation",

@@ -118,6 +118,54 @@ def test_a_demonstration_leads_the_first_training_trials_only():
     assert first_two_subgoals(explore=True)[0] not in demonstrated  # the third training trial
 
 
+def test_a_return_takes_the_subgoals_that_reached_a_cell_first():
+    """Go-Explore: every cell a training trial reaches at a sub-goal's start keeps the sub-goals
+    that led there; a returning trial takes one cell's first. Greedy episodes add nothing."""
+    learner = make_learner(return_probability=1.0)
+    env = gym.make("rlcore/StandUp-v0")
+
+    def episode(explore: bool, seed: int) -> list[int]:
+        obs, _ = env.reset(seed=seed)
+        chosen, done = [], False
+        while not done:
+            action = learner.act(obs, explore)
+            if learner.steps_in_subgoal == 1:
+                chosen.append(learner.subgoal)
+            next_obs, reward, terminated, truncated, _ = env.step(action)
+            if explore:
+                learner.observe(obs, action, reward, next_obs, terminated)
+            obs, done = next_obs, terminated or truncated
+        return chosen
+
+    learner.start_episode(explore=True)
+    assert learner.plan == []  # nothing to return to yet: the learner's own choices
+    first = episode(True, seed=0)
+    entries = list(learner.archive.values())
+    assert entries and all(entry["subgoals"] == first[: len(entry["subgoals"])] for entry in entries)
+    assert {len(entry["subgoals"]) for entry in entries} <= set(range(1, len(first) + 1))
+    learner.start_episode(explore=False)
+    episode(False, seed=1)
+    assert list(learner.archive.values()) == entries  # the greedy episode neither added nor replaced
+
+    learner.start_episode(explore=True)
+    plan = learner.plan
+    assert [entry["picked"] for entry in entries if entry["subgoals"] is plan] == [1]
+    assert episode(True, seed=2)[: len(plan)] == plan
+
+
+def test_without_returns_the_archive_stays_empty():
+    learner = make_learner()
+    env = gym.make("rlcore/StandUp-v0")
+    obs, _ = env.reset(seed=0)
+    learner.start_episode(explore=True)
+    for _ in range(3 * learner.config.subgoal_steps):
+        action = learner.act(obs, explore=True)
+        next_obs, reward, terminated, *_ = env.step(action)
+        learner.observe(obs, action, reward, next_obs, terminated)
+        obs = next_obs
+    assert learner.archive == {} and learner.plan == []
+
+
 def test_the_demonstration_is_the_swing_of_the_env_tests_then_upright():
     preset = OmegaConf.load(ROOT / "configs" / "experiment" / "hierarchical_standup_demo.yaml")
     demonstration = preset.algo.demonstration
@@ -169,6 +217,19 @@ def test_from_scratch_stands_up_from_one_of_the_five_starts_within_100_trials(ru
     )  # fmt: skip
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"no greedy stand-up within 100 trials: {summary}"
+
+
+def test_returns_to_the_archive_stand_up_from_the_nominal_start_within_150_trials(run_dir):
+    """Go-Explore's returns (algo.return_probability=0.5), the paper's count from the one nominal
+    start: the greedy policy stands for 3 s within 150 trials. Seed 5 does after 145; without the
+    returns it does not within 750 (the benchmark, docs/standup.md)."""
+    train_in_process(
+        run_dir, "experiment=hierarchical_standup", "algo.return_probability=0.5", "env.start_noise=0.0",
+        "trainer.eval_episodes=1", "trainer.eval_success_threshold=1.0", "trainer.max_episodes=150",
+        "trainer.rollout_workers=1", "seed=5",
+    )  # fmt: skip
+    summary = read_summary(run_dir)
+    assert summary["episodes_to_solve"] is not None, f"no greedy stand-up within 150 trials: {summary}"
 
 
 def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):

@@ -191,9 +191,11 @@ def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
 
 @pytest.mark.slow
 def test_killed_hierarchical_run_resumes_with_the_same_results(tmp_path):
-    """The stand-up learner keeps two levels of tables, critics and actors: all of them resume."""
+    """The stand-up learner keeps two levels of tables, critics and actors, and Go-Explore's
+    archive: all of them resume."""
     overrides = [
         "experiment=hierarchical_standup",
+        "algo.return_probability=0.5",
         "trainer.max_episodes=60",
         "trainer.stop_when_solved=false",
         "seed=3",

@@ -25,6 +25,7 @@ epsilon: 0.0                   # epsilon-greedy choice of sub-goals (0: greedy, 
 initial_q: 1.0                 # optimistic Q(s, g)
 demonstration: []              # sub-goal postures [hip, knee] the first demonstration_trials training trials follow
 demonstration_trials: 0        # (seed 002 p.6-7, a demonstration as a bootstrap; 0: learn from scratch)
+return_probability: 0.0        # Go-Explore: a training trial first returns to a cell of its archive, then explores at random (0: never)
 # lower level: one actor-critic per sub-goal on Gaussian RBF features (rlcore/features.py)
 centres: [3, 3, 3, 1, 1, 1, 3]
 rbf_low: [-1.0, 0.0, -2.6, -5.0, -10.0, -10.0, -1.2]

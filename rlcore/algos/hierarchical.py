@@ -31,6 +31,15 @@ Seed 002 p.63-66. The task is split in two levels:
   chooses as usual). Both levels learn from these trials as from any other: Q-learning is
   off-policy. Greedy (evaluation) episodes never follow it.
 
+  Optionally it explores as Go-Explore does (Ecoffet et al. 2021, "first return, then explore"):
+  an archive keeps, for every cell (the upper box and the head's height Y / L in bins of
+  ``HEIGHT_BIN``) that a training trial has reached at a sub-goal's start, the sub-goals that
+  took it there, from the trial with the highest return up to that point (then the shortest).
+  With probability ``return_probability`` a training trial picks a cell, with weight
+  1 / sqrt(1 + times picked), follows its sub-goals as it would a demonstration, and then
+  chooses sub-goals uniformly at random (the goal posture still held where reached). Q-learning
+  learns from these trials as from any other.
+
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
   achieves it, r_g = exp(-|q - g|^2 / (2 * subgoal_tolerance^2) - theta_m^2 / (2 * balance_tolerance^2))
@@ -50,7 +59,8 @@ Seed 002 p.63-66. The task is split in two levels:
 
 The trainer announces every episode (``start_episode``), so that the first sub-goal is chosen at
 the first step. ``update()`` reports ``q_loss`` (upper) and ``td_error`` (lower), mean squared
-errors since the previous update, and ``subgoals_reached`` (fraction of sub-goals reached).
+errors since the previous update, ``subgoals_reached`` (fraction of sub-goals reached) and,
+with returns, ``archive_cells``.
 """
 
 from __future__ import annotations
@@ -66,6 +76,8 @@ from rlcore.algos.base import StepLearner
 from rlcore.discretizer import StateDiscretizer, check_boxes
 from rlcore.errors import check_discount, require
 from rlcore.features import RBFFeatures, check_grid
+
+HEIGHT_BIN = 0.1  # the archive's cells part the head's height Y / L in bins this wide
 
 
 @dataclass
@@ -91,6 +103,7 @@ class HierarchicalConfig:
     initial_q: float = 1.0
     demonstration: list[list[float]] = field(default_factory=list)
     demonstration_trials: int = 0
+    return_probability: float = 0.0
     # lower level: one actor-critic per sub-goal on a Gaussian RBF grid (rlcore/features.py)
     centres: list[int] = field(default_factory=lambda: [3, 3, 3, 1, 1, 1, 3])
     rbf_low: list[float] = field(default_factory=lambda: [-1.0, 0.0, -2.6, -5.0, -10.0, -10.0, -1.2])
@@ -141,6 +154,12 @@ class HierarchicalConfig:
             "0 < upper_learning_rate <= 1",
         )
         require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
+        require(
+            0 <= self.return_probability <= 1,
+            "return_probability",
+            self.return_probability,
+            "0 <= return_probability <= 1 (0: no returns to the archive)",
+        )
         require(self.replay_sweeps >= 0, "replay_sweeps", self.replay_sweeps, "replay_sweeps >= 0")
         require(
             all(self.on_grid(posture) for posture in self.demonstration),
@@ -230,6 +249,8 @@ class Hierarchical(StepLearner):
         self.joints, self.joint_velocities = list(config.joints), list(config.joint_velocities)
         self._statistics = {"q_error": 0.0, "q_updates": 0, "td_error": 0.0, "steps": 0, "reached": 0}
         self.transitions: list[tuple[int, int, float, int, bool]] = []  # this episode's (s, g, R, s', fall)
+        # Go-Explore's archive: (box, height bin) -> the sub-goals that reached it, their return, times picked
+        self.archive: dict[tuple[int, int], dict] = {}
         self.start_episode(explore=False)
 
     def subgoal_index(self, posture: list[float]) -> int:
@@ -247,9 +268,31 @@ class Hierarchical(StepLearner):
         self.transitions = []
         self.subgoal: int | None = None
         self.subgoal_box, self.steps_in_subgoal = 0, 0
-        self.following_demonstration = explore and self.demonstrated_trials < self.config.demonstration_trials
-        self.demonstrated_trials += self.following_demonstration
-        self.demonstration_step = 0
+        self.trial_subgoals, self.trial_return, self.height = [], 0.0, None  # Go-Explore's record of this trial
+        self.plan: list[int] = []  # sub-goals this trial takes first: the demonstration's or a return's
+        self.explore_at_random = False
+        if explore and self.demonstrated_trials < self.config.demonstration_trials:
+            self.plan = self.demonstration
+            self.demonstrated_trials += 1
+        elif explore and self.archive and self.rng.random() < self.config.return_probability:
+            self.plan, self.explore_at_random = self.return_to_a_cell(), True
+        self.plan_step = 0
+
+    def return_to_a_cell(self) -> list[int]:
+        """The sub-goals to a cell of the archive, picked with weight 1 / sqrt(1 + times picked)."""
+        entries = list(self.archive.values())
+        weights = 1 / np.sqrt(1 + np.array([entry["picked"] for entry in entries]))
+        entry = entries[self.rng.choice(len(entries), p=weights / weights.sum())]
+        entry["picked"] += 1
+        return entry["subgoals"]
+
+    def archive_cell(self, box: int) -> None:
+        """Keep the sub-goals that reached this cell, if no trial reached it with a higher return."""
+        cell = (box, int(self.height / HEIGHT_BIN))
+        entry = self.archive.get(cell)
+        if entry is None or (self.trial_return, -len(self.trial_subgoals)) > (entry["score"], -len(entry["subgoals"])):
+            picked = entry["picked"] if entry else 0
+            self.archive[cell] = {"subgoals": list(self.trial_subgoals), "score": self.trial_return, "picked": picked}
 
     def reached(self, obs: np.ndarray, subgoal: int) -> bool:
         """The posture (theta_m, q) is within the tolerances of the sub-goal's (0, g)."""
@@ -260,17 +303,21 @@ class Hierarchical(StepLearner):
     def choose_subgoal(self, obs: np.ndarray, explore: bool) -> None:
         box = self.boxes(obs)
         q = self.q[box]
+        if explore and self.config.return_probability > 0 and self.height is not None:
+            self.archive_cell(box)
         if self.reached(obs, self.goal):
             self.subgoal = self.goal
-        elif self.following_demonstration and self.demonstration_step < len(self.demonstration):
-            self.subgoal = self.demonstration[self.demonstration_step]
-            self.demonstration_step += 1
-        elif explore and self.rng.random() < self.config.epsilon:
+        elif self.plan_step < len(self.plan):
+            self.subgoal = self.plan[self.plan_step]
+            self.plan_step += 1
+        elif self.explore_at_random or (explore and self.rng.random() < self.config.epsilon):
             self.subgoal = int(self.rng.integers(len(q)))
         elif explore:
             self.subgoal = int(self.rng.choice(np.flatnonzero(q == q.max())))
         else:
             self.subgoal = int(q.argmax())
+        if explore:
+            self.trial_subgoals.append(self.subgoal)
         self.subgoal_box, self.steps_in_subgoal = box, 0
         self.subgoal_start = obs[self.joints].copy()
 
@@ -335,6 +382,7 @@ class Hierarchical(StepLearner):
         self.actor_weights[g] += config.actor_learning_rate * td_error * np.outer(features, exploration)
         self._statistics["td_error"] += td_error * td_error
         self._statistics["steps"] += 1
+        self.trial_return, self.height = self.trial_return + float(reward), float(reward)  # the env's reward is Y / L
         if terminated or self.steps_in_subgoal >= config.subgoal_steps:
             self.update_upper(next_obs, float(reward), terminated)
 
@@ -346,6 +394,8 @@ class Hierarchical(StepLearner):
             "td_error": stats["td_error"] / max(stats["steps"], 1),
             "subgoals_reached": stats["reached"] / max(stats["q_updates"], 1),
         }
+        if self.config.return_probability > 0:
+            losses["archive_cells"] = float(len(self.archive))
         self._statistics = {key: 0 for key in stats}
         return losses
 
@@ -357,6 +407,7 @@ class Hierarchical(StepLearner):
             "rng": self.rng.bit_generator.state,
             "transitions": list(self.transitions),
             "demonstrated_trials": self.demonstrated_trials,
+            "archive": {cell: dict(entry) for cell, entry in self.archive.items()},
             "statistics": dict(self._statistics),  # the replays at evaluation episodes add to them
         }
 
@@ -367,4 +418,5 @@ class Hierarchical(StepLearner):
         self.rng.bit_generator.state = state["rng"]
         self.transitions = list(state["transitions"])
         self.demonstrated_trials = state.get("demonstrated_trials", 0)  # absent: written before demonstrations
+        self.archive = {cell: dict(entry) for cell, entry in state.get("archive", {}).items()}
         self._statistics = dict(state.get("statistics", self._statistics))
