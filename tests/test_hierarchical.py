@@ -10,6 +10,7 @@ from omegaconf import OmegaConf
 import rlcore.envs  # noqa: F401
 from rlcore.algos.hierarchical import Hierarchical, HierarchicalConfig
 from rlcore.envs.standup_swing import SWING
+from rlcore.episode import run_episode
 from rlcore.provenance import ROOT
 
 from .conftest import evaluate, logged, read_summary, train_in_process
@@ -125,16 +126,16 @@ def test_a_return_takes_the_subgoals_that_reached_a_cell_first():
     env = gym.make("rlcore/StandUp-v0")
 
     def episode(explore: bool, seed: int) -> list[int]:
-        obs, _ = env.reset(seed=seed)
-        chosen, done = [], False
-        while not done:
+        """The sub-goals the episode chose, in order (the trainer's episode loop)."""
+        chosen = []
+
+        def policy(obs: np.ndarray) -> np.ndarray:
             action = learner.act(obs, explore)
             if learner.steps_in_subgoal == 1:
                 chosen.append(learner.subgoal)
-            next_obs, reward, terminated, truncated, _ = env.step(action)
-            if explore:
-                learner.observe(obs, action, reward, next_obs, terminated)
-            obs, done = next_obs, terminated or truncated
+            return action
+
+        run_episode(env, policy, seed, learner.observe if explore else None)
         return chosen
 
     learner.start_episode(explore=True)
@@ -155,14 +156,8 @@ def test_a_return_takes_the_subgoals_that_reached_a_cell_first():
 
 def test_without_returns_the_archive_stays_empty():
     learner = make_learner()
-    env = gym.make("rlcore/StandUp-v0")
-    obs, _ = env.reset(seed=0)
     learner.start_episode(explore=True)
-    for _ in range(3 * learner.config.subgoal_steps):
-        action = learner.act(obs, explore=True)
-        next_obs, reward, terminated, *_ = env.step(action)
-        learner.observe(obs, action, reward, next_obs, terminated)
-        obs = next_obs
+    run_episode(gym.make("rlcore/StandUp-v0"), lambda obs: learner.act(obs, explore=True), 0, learner.observe)
     assert learner.archive == {} and learner.plan == []
 
 
