@@ -15,9 +15,11 @@ import gc
 import itertools
 import logging
 import math
+import os
 import re
 import shutil
 import signal
+import string
 import sys
 import tempfile
 from pathlib import Path
@@ -403,10 +405,18 @@ def preflight(argv: list[str]) -> DictConfig | None:
 
     Returns the checked config (with its ``hydra`` node) of a plain single run, which can start
     from it at once, and None for what ``hydra.main`` does itself (a multirun, ``--cfg``, ``--info``,
-    the help texts, another config path or name)."""
+    ``--hydra-help``, another config path or name). ``--help`` it prints itself, and exits."""
     register_schemas()
     args = parse_command_line(argv)
-    if args.help or args.hydra_help or args.shell_completion:
+    if args.help and not args.hydra_help:
+        try:
+            print(app_help(args.overrides), flush=True)
+        except BadInput as error:
+            fail(str(error))
+        except BrokenPipeError:  # python train.py --help | head: the reader has what it wanted
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        raise SystemExit(0)
+    if args.hydra_help or args.shell_completion:
         return None
     try:
         cfg = check(args.overrides, args.multirun)
@@ -415,6 +425,22 @@ def preflight(argv: list[str]) -> DictConfig | None:
     make_storage_dir(cfg.hydra)
     hydra_only = (args.cfg, args.info, args.config_path, args.config_name, args.config_dir, args.experimental_rerun)
     return None if args.multirun or any(value is not None for value in hydra_only) else cfg
+
+
+def app_help(overrides: list[str]) -> str:
+    """``--help``: the template of configs/hydra/help/rlcore.yaml with this command's config (a
+    sweep's first combination), as Hydra renders it. Hydra also lists every config group's options
+    for a template's ``$APP_CONFIG_GROUPS`` and ``$HYDRA_CONFIG_GROUPS``, which this one does not
+    use (it lists the groups with ``${rlcore_groups:}``); that listing copies the config repository
+    about 100 times, 3 of the 6.5 s a ``--help`` took."""
+    OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"), one_line_errors(overrides):
+        swept, fixed = split_overrides(overrides)
+        first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
+        cfg = compose(CONFIG_NAME, overrides=first, return_hydra_config=True)
+        HydraConfig.instance().set_config(cfg)  # for the template's ${hydra:...} interpolations
+        job = OmegaConf.masked_copy(cfg, [key for key in cfg if key != "hydra"])
+        return string.Template(cfg.hydra.help.template).safe_substitute(CONFIG=OmegaConf.to_yaml(job))
 
 
 def run_single(cfg: DictConfig) -> None:
@@ -504,7 +530,6 @@ def main() -> None:
     if cfg is not None:
         run_single(cfg)
     else:
-        OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
         hydra.main(version_base="1.3", config_path=str(CONFIG_DIR), config_name=CONFIG_NAME)(hydra_job)()
     # The interpreter's last garbage collections at exit would visit every object of torch's
     # modules, about half a second (benchmarks/startup.md); frozen objects are left to the OS.

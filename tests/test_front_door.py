@@ -197,6 +197,26 @@ def test_help_lists_groups_main_keys_and_examples():
     assert len(re.findall(r"^ +python train\.py ", help_text, re.M)) >= 3
 
 
+def test_help_shows_this_commands_config_and_refuses_a_bad_option_in_one_line(capsys):
+    from rlcore.cli import preflight
+
+    for argv, algo in (
+        (["algo=cmaes", "env=standup", "--help"], "cmaes"),
+        (["-m", "algo=fd,cmaes", "env=standup", "-h"], "fd"),
+    ):
+        with pytest.raises(SystemExit) as exit_info:
+            preflight(argv)  # a sweep's help shows its first combination
+        assert exit_info.value.code == 0
+        shown = capsys.readouterr().out.split("== This command's config ==")[1].split("Examples:")[0]
+        config = yaml.safe_load(shown)
+        assert (config["algo"]["name"], config["env"]["id"]) == (algo, "rlcore/StandUp-v0")
+    with pytest.raises(SystemExit) as exit_info:
+        preflight(["algo=nope", "--help"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("error: algo=nope is not available")
+
+
 def test_run_messages_go_to_train_log_and_plainly_to_the_console(run_dir):
     result = train(run_dir, *TINY_CMAES)
     assert "not solved; final greedy return" in result.stdout or "solved after" in result.stdout
