@@ -286,6 +286,18 @@ def one_line_errors(overrides: list[str]):
         raise BadInput(_into_a_list(overrides) or str(error).splitlines()[0]) from None
 
 
+def first_combination(overrides: list[str]) -> tuple[dict[str, str], list[str], list[str]]:
+    """The overrides' sweeps, the rest, and the first combination (each sweep at its first value),
+    once every group override names an option; raises :class:`BadInput`."""
+    try:
+        swept, fixed = split_overrides(overrides)
+        with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
+            check_group_choices(overrides)
+        return swept, fixed, fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
+    except HydraException as error:
+        raise BadInput(str(error).splitlines()[0]) from None
+
+
 def check(overrides: list[str], multirun: bool) -> DictConfig:
     """The composed config (with its ``hydra`` node) of the overrides' first combination, after
     every combination has been composed, validated and built; raises :class:`BadInput`.
@@ -295,13 +307,7 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
     declares one is refused without it, as Hydra 1.4 does not let a preset switch to multirun.
     """
     register_schemas()
-    try:
-        swept, fixed = split_overrides(overrides)
-        with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"):
-            check_group_choices(overrides)
-        first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
-    except HydraException as error:
-        raise BadInput(str(error).splitlines()[0]) from None
+    swept, fixed, first = first_combination(overrides)
     if swept and not multirun:
         key, value = next(iter(swept.items()))
         raise BadInput(
@@ -434,9 +440,8 @@ def app_help(overrides: list[str]) -> str:
     use (it lists the groups with ``${rlcore_groups:}``); that listing copies the config repository
     about 100 times, 3 of the 6.5 s a ``--help`` took."""
     OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
-    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"), one_line_errors(overrides):
-        swept, fixed = split_overrides(overrides)
-        first = fixed + [sweep_choices(key, value)[0] for key, value in swept.items()]
+    _, _, first = first_combination(overrides)
+    with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"), one_line_errors(first):
         cfg = compose(CONFIG_NAME, overrides=first, return_hydra_config=True)
         HydraConfig.instance().set_config(cfg)  # for the template's ${hydra:...} interpolations
         job = OmegaConf.masked_copy(cfg, [key for key in cfg if key != "hydra"])

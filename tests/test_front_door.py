@@ -197,7 +197,7 @@ def test_help_lists_groups_main_keys_and_examples():
     assert len(re.findall(r"^ +python train\.py ", help_text, re.M)) >= 3
 
 
-def test_help_shows_this_commands_config_and_refuses_a_bad_option_in_one_line(capsys):
+def test_help_shows_this_commands_config_and_refuses_bad_input_in_one_line(capsys):
     from rlcore.cli import preflight
 
     for argv, algo in (
@@ -210,11 +210,18 @@ def test_help_shows_this_commands_config_and_refuses_a_bad_option_in_one_line(ca
         shown = capsys.readouterr().out.split("== This command's config ==")[1].split("Examples:")[0]
         config = yaml.safe_load(shown)
         assert (config["algo"]["name"], config["env"]["id"]) == (algo, "rlcore/StandUp-v0")
-    with pytest.raises(SystemExit) as exit_info:
-        preflight(["algo=nope", "--help"])
-    assert exit_info.value.code == 2
-    err = capsys.readouterr().err
-    assert err.count("\n") == 1 and err.startswith("error: algo=nope is not available")
+    for bad, message in (
+        ("algo=nope", "algo=nope is not available"),
+        ("algo=3", "algo takes an option's name"),
+        ("=3", "=3 is not an override"),
+        ("algo=[a", "no viable alternative"),
+        ("algo.critic_hidden.foo=1", "algo.critic_hidden is a list"),
+    ):
+        with pytest.raises(SystemExit) as exit_info:
+            preflight([bad, "--help"])
+        assert exit_info.value.code == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and err.startswith("error: ") and message in err, err
 
 
 def test_run_messages_go_to_train_log_and_plainly_to_the_console(run_dir):
