@@ -8,6 +8,7 @@ from its checkpoint; a run of other code starts afresh.
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import json
 import shutil
@@ -17,6 +18,22 @@ import tempfile
 from pathlib import Path
 
 from rlcore.provenance import ROOT, median_iqr
+
+
+def count(minimum: int = 1):
+    """An argparse type for the scripts' counts (seeds, rounds, steps): an integer of at least
+    ``minimum``, so that ``--seeds 0`` is refused before anything runs or is written."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"{value} is not allowed; at least {minimum}")
+        return value
+
+    return parse
 
 
 def run_train_seed(overrides: list[str], run_dir: Path, seed: int, commit: str) -> dict:

@@ -20,6 +20,7 @@ import numpy as np
 import rlcore.envs  # noqa: F401 (registers the envs)
 from rlcore.algos.episodic import dmp_layout
 from rlcore.algos.power import PoWERConfig
+from rlcore.bench import count
 from rlcore.provenance import ROOT, git_commit, provenance
 from rlcore.rollout import Rollouts, RolloutTask
 from rlcore.trainer import EVAL_SEED_OFFSET
@@ -27,7 +28,7 @@ from rlcore.trainer import EVAL_SEED_OFFSET
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--samples", type=int, default=1000)
+    parser.add_argument("--samples", type=count(), default=1000)
     parser.add_argument("--sigmas", type=float, nargs="+", default=[30.0, 60.0, 100.0])
     parser.add_argument("--demonstration", default="ball_in_cup_far")
     parser.add_argument("--task", default="catch_noisy")

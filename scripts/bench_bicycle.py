@@ -27,7 +27,7 @@ import numpy as np
 import rlcore
 from rlcore.algos.base import GreedyPolicy
 from rlcore.api import load_run
-from rlcore.bench import run_train_seed, solve_statistics
+from rlcore.bench import count, run_train_seed, solve_statistics
 from rlcore.episode import run_episode
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
@@ -62,15 +62,13 @@ def benchmark_seed(overrides: list[str], runs, commit: str, tests: int, seed: in
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10, help="how many seeds")
-    parser.add_argument("--first-seed", type=int, default=1000, help="seeds run from here on")
-    parser.add_argument("--tests", type=int, default=20, help="test episodes per seed")
-    parser.add_argument("--jobs", type=int, default=1, help="seeds at once (more than 1 distorts wall times)")
+    parser.add_argument("--seeds", type=count(), default=10, help="how many seeds")
+    parser.add_argument("--first-seed", type=count(0), default=1000, help="seeds run from here on")
+    parser.add_argument("--tests", type=count(), default=20, help="test episodes per seed")
+    parser.add_argument("--jobs", type=count(), default=1, help="seeds at once (more than 1 distorts wall times)")
     parser.add_argument("--name", help="results name; default: from the overrides")
     parser.add_argument("overrides", nargs="*", help="train.py overrides after experiment=lspi_bicycle")
     args = parser.parse_args()
-    if args.jobs < 1:
-        parser.error(f"--jobs={args.jobs} is not allowed; at least 1")
     overrides = ["experiment=lspi_bicycle", *args.overrides]
     name = "bicycle_" + (args.name or "_".join(o.replace("=", "-") for o in args.overrides) or "default")
     runs, commit = ROOT / "runs" / "bench" / name, git_commit()

@@ -30,6 +30,7 @@ import gymnasium as gym
 import mujoco
 import numpy as np
 
+from rlcore.bench import count
 from rlcore.envs.cartpole import MODEL_PATH
 from rlcore.provenance import ROOT, provenance
 
@@ -55,8 +56,8 @@ def time_raw(model: mujoco.MjModel, data: mujoco.MjData, frame_skip: int, steps:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=2000, help="control steps per loop and round")
-    parser.add_argument("--rounds", type=int, default=51)
+    parser.add_argument("--steps", type=count(), default=2000, help="control steps per loop and round")
+    parser.add_argument("--rounds", type=count(), default=51)
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks")
     args = parser.parse_args()
 

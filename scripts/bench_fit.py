@@ -27,6 +27,7 @@ from hydra import compose, initialize_config_dir
 from omegaconf import OmegaConf
 
 import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
+from rlcore.bench import count
 from rlcore.config import register_schemas, validate
 from rlcore.provenance import ROOT, provenance
 from rlcore.run import build
@@ -64,7 +65,7 @@ def time_update(algo) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", default="1000,3000,10000,30000,100000,300000")
-    parser.add_argument("--uncapped-up-to", type=int, default=100_000)
+    parser.add_argument("--uncapped-up-to", type=count(0), default=100_000)
     parser.add_argument("--presets", default=SWING_UP_PRESETS, help="experiment presets, comma-separated")
     parser.add_argument("--name", default="fit_cost", help="the results' file name in benchmarks/")
     args = parser.parse_args()

@@ -22,10 +22,10 @@ from pathlib import Path
 
 import gymnasium as gym
 import numpy as np
-from bench_learning import run_seed
 
 import rlcore.envs  # noqa: F401
-from rlcore.provenance import ROOT, median_iqr, provenance
+from rlcore.bench import count, run_train_seed
+from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 
 CURVE_TAGS = ("train/value_error_mean", "train/value_error_max")
 CURVE_EVERY = 100  # episodes between two points of the tabulated learning curve
@@ -69,8 +69,8 @@ def plot(curves: dict[str, dict[str, list[float]]], episodes: list[int], path: P
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10)
-    parser.add_argument("--episodes", type=int, default=2000, help="training budget per run")
+    parser.add_argument("--seeds", type=count(), default=10)
+    parser.add_argument("--episodes", type=count(), default=2000, help="training budget per run")
     parser.add_argument("--algos", nargs="+", default=["qlearning", "sarsa", "mc"])
     args = parser.parse_args()
 
@@ -78,10 +78,11 @@ def main() -> None:
     optimal_return = float(grid.optimal_returns[grid.start])
     overrides = ["env=gridworld", f"trainer.max_episodes={args.episodes}", "trainer.stop_when_solved=false"]
     episodes = list(range(CURVE_EVERY, args.episodes + 1, CURVE_EVERY))
-    results, curves = {}, {}
+    results, curves, commit = {}, {}, git_commit()
     for algo in args.algos:
         runs = ROOT / "runs" / "bench" / f"gridworld-{args.episodes}" / algo  # one set of runs per budget
-        summaries = [run_seed([f"algo={algo}", *overrides], runs / f"seed{s}", s) for s in range(args.seeds)]
+        algo_overrides = [f"algo={algo}", *overrides]
+        summaries = [run_train_seed(algo_overrides, runs / f"seed{s}", s, commit) for s in range(args.seeds)]
         for summary in summaries:
             summary["final_greedy_optimal"] = abs(summary["final_eval_return"] - optimal_return) < 1e-9
         per_seed = {tag: [value_error_curve(runs / f"seed{s}", tag) for s in range(args.seeds)] for tag in CURVE_TAGS}

@@ -42,6 +42,7 @@ import mujoco
 import numpy as np
 
 import rlcore.envs  # noqa: F401
+from rlcore.bench import count
 from rlcore.provenance import ROOT, provenance
 
 POSITION_TOLERANCE, VELOCITY_TOLERANCE = 1e-3, 1e-2
@@ -239,7 +240,7 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rounds", type=int, default=3, help="timing rounds, settings interleaved")
+    parser.add_argument("--rounds", type=count(), default=3, help="timing rounds, settings interleaved")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks")
     args = parser.parse_args()
 

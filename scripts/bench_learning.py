@@ -15,22 +15,20 @@ import argparse
 import json
 from concurrent.futures import ThreadPoolExecutor
 
-from rlcore.bench import run_train_seed, solve_statistics
+from rlcore.bench import count, run_train_seed, solve_statistics
 from rlcore.provenance import ROOT, git_commit, provenance
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10, help="how many seeds")
+    parser.add_argument("--seeds", type=count(), default=10, help="how many seeds")
     parser.add_argument(
-        "--first-seed", type=int, default=0, help="seeds run from here on (e.g. 1000: apart from the tuning seeds)"
+        "--first-seed", type=count(0), default=0, help="seeds run from here on (e.g. 1000: apart from the tuning seeds)"
     )
-    parser.add_argument("--jobs", type=int, default=1, help="runs at once (more than 1 distorts wall times)")
+    parser.add_argument("--jobs", type=count(), default=1, help="runs at once (more than 1 distorts wall times)")
     parser.add_argument("--name", help="results name; default: from the overrides")
     parser.add_argument("overrides", nargs="*", help="train.py overrides, e.g. algo=nfq env.actions=discrete")
     args = parser.parse_args()
-    if args.jobs < 1:
-        parser.error(f"--jobs={args.jobs} is not allowed; at least 1")
     name = args.name or "_".join(o.replace("=", "-").replace("/", "-") for o in args.overrides) or "default"
     runs, commit = ROOT / "runs" / "bench" / name, git_commit()
     if args.first_seed:

@@ -35,7 +35,7 @@ import numpy as np
 import torch
 
 import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
-from rlcore.bench import run_train_seed
+from rlcore.bench import count, run_train_seed
 from rlcore.provenance import ROOT, git_commit, median_iqr, provenance
 from rlcore.trainer import EVAL_SEED_OFFSET
 
@@ -142,15 +142,17 @@ def summarise(records: list[dict], learner: str) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=10)
-    parser.add_argument("--first-seed", type=int, default=1000, help="apart from the seeds the presets were tuned on")
+    parser.add_argument("--seeds", type=count(), default=10)
+    parser.add_argument(
+        "--first-seed", type=count(0), default=1000, help="apart from the seeds the presets were tuned on"
+    )
     parser.add_argument("--task", default="swingup")
     parser.add_argument("--observation", default="sincos", help="the env's observation, for every learner")
     parser.add_argument("--peers", default="sac,td3,ppo", help="SB3 algorithms, comma-separated")
     parser.add_argument("--rlcore", default="experiment=nfqca_swingup,experiment=nfq_swingup", help="presets")
-    parser.add_argument("--max-episodes", type=int, default=300)
+    parser.add_argument("--max-episodes", type=count(), default=300)
     parser.add_argument("--wall-cap", type=float, default=1200.0, help="seconds per SB3 run, then 'not solved'")
-    parser.add_argument("--jobs", type=int, default=1, help="runs at once (more than 1 distorts wall times)")
+    parser.add_argument("--jobs", type=count(), default=1, help="runs at once (more than 1 distorts wall times)")
     parser.add_argument(
         "--out", type=Path, default=ROOT / "benchmarks" / "peers", help="results path without suffix (.md, .json)"
     )

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rlcore.bench import count
 from rlcore.provenance import ROOT, provenance
 from rlcore.rollout import PolicyLayout, Rollouts, RolloutTask
 
@@ -90,12 +91,12 @@ def whole_runs(rounds: int, long_episodes: int) -> dict:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--population", type=int, default=20)
-    parser.add_argument("--rounds", type=int, default=5)
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--population", type=count(), default=20)
+    parser.add_argument("--rounds", type=count(), default=5)
+    parser.add_argument("--workers", type=count(), default=2)
     parser.add_argument("--task", default="swingup", help="swingup: every episode lasts 1000 steps")
-    parser.add_argument("--run-rounds", type=int, default=3, help="rounds of whole runs (0: none)")
-    parser.add_argument("--long-episodes", type=int, default=200)
+    parser.add_argument("--run-rounds", type=count(0), default=3, help="rounds of whole runs (0: none)")
+    parser.add_argument("--long-episodes", type=count(), default=200)
     args = parser.parse_args()
 
     layout = PolicyLayout(obs_dim=4, action_dim=1)

@@ -29,7 +29,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from rlcore.bench import checkout
+from rlcore.bench import checkout, count
 from rlcore.provenance import ROOT, provenance
 
 TINY_RUN = ["algo=cmaes", "trainer.max_episodes=8", "trainer.progress=false"]
@@ -55,7 +55,7 @@ def timed(command: list[str], tree: Path) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--rounds", type=count(), default=5)
     parser.add_argument("--baseline", help="a commit to time side by side with this tree")
     args = parser.parse_args()
 

@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from rlcore.algos.lspi import lstdq, state_action_features
+from rlcore.bench import count
 from rlcore.envs.bicycle import ACTIONS, BicycleEnv, steer_into_the_lean
 from rlcore.features import BicycleFeatures
 from rlcore.provenance import ROOT, git_commit, provenance
@@ -64,7 +65,7 @@ def steps_upright(policy, seed: int) -> int:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=3)
+    parser.add_argument("--seeds", type=count(), default=3)
     parser.add_argument("--gammas", type=float, nargs="+", default=[0.8, 0.9, 0.95, 0.98, 0.99])
     args = parser.parse_args()
 

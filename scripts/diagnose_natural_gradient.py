@@ -32,6 +32,7 @@ import rlcore.envs  # noqa: F401  (registers rlcore/CartPole-v0)
 from rlcore.algos.enac import enac_gradient
 from rlcore.algos.npg import fisher_natural_gradient
 from rlcore.algos.reinforce import reinforce_gradient
+from rlcore.bench import count
 from rlcore.likelihood import score_vectors
 from rlcore.provenance import ROOT, provenance
 from rlcore.rollout import Exploration, PolicyLayout, RolloutTask, run_task
@@ -176,8 +177,8 @@ def section(kind: str, result: dict) -> str:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--reference", type=int, default=2000)
-    parser.add_argument("--repeats", type=int, default=20)
+    parser.add_argument("--reference", type=count(), default=2000)
+    parser.add_argument("--repeats", type=count(), default=20)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     env, rng = gym.make("rlcore/CartPole-v0"), np.random.default_rng(args.seed)

@@ -32,6 +32,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 import rlcore.envs  # noqa: F401
+from rlcore.bench import count
 from rlcore.envs.standup_swing import THETA_M, ramped_servo_sequence
 from rlcore.provenance import ROOT, provenance
 
@@ -85,8 +86,8 @@ def local_search(seeds: list[int], candidates: int, start: list, start_score: in
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--starts", type=int, default=25)
-    parser.add_argument("--search", type=int, default=250, help="candidates of the local search")
+    parser.add_argument("--starts", type=count(), default=25)
+    parser.add_argument("--search", type=count(0), default=250, help="candidates of the local search")
     args = parser.parse_args()
     seeds = list(range(1000, 1000 + args.starts))
     swing_score = starts_stood_up(seeds, SWING)

@@ -1,0 +1,57 @@
+"""The scripts of scripts/ import, and refuse a count below its least value before they run or write
+anything (``bench_learning.py --seeds 0`` wrote an empty benchmark table; ``bench_env.py --steps 0``
+ended in a ZeroDivisionError)."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+
+import pytest
+
+from .conftest import ROOT
+
+SCRIPTS = sorted((ROOT / "scripts").glob("*.py"))
+# (script, a count set below its least value): every script with a count argument
+ZERO_COUNTS = [
+    ("ball_in_cup_luck", "--samples", "0"),
+    ("bench_bicycle", "--tests", "0"),
+    ("bench_env", "--steps", "0"),
+    ("bench_fit", "--uncapped-up-to", "-1"),
+    ("bench_gridworld", "--seeds", "0"),
+    ("bench_integration", "--rounds", "0"),
+    ("bench_learning", "--seeds", "0"),
+    ("bench_learning", "--first-seed", "-1"),
+    ("bench_peers", "--jobs", "0"),
+    ("bench_rollouts", "--workers", "0"),
+    ("bench_startup", "--rounds", "0"),
+    ("diagnose_bicycle", "--seeds", "0"),
+    ("diagnose_natural_gradient", "--repeats", "0"),
+    ("standup_swings", "--starts", "0"),
+]
+
+
+def load(name: str, monkeypatch):
+    """scripts/<name>.py as a module (its ``main`` not run), with scripts/ importable as they expect."""
+    monkeypatch.syspath_prepend(str(ROOT / "scripts"))
+    spec = importlib.util.spec_from_file_location(f"script_{name}", ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.parametrize("path", SCRIPTS, ids=[path.stem for path in SCRIPTS])
+def test_every_script_imports(path, monkeypatch):
+    assert callable(load(path.stem, monkeypatch).main)
+
+
+@pytest.mark.parametrize("name,option,value", ZERO_COUNTS)
+def test_a_count_below_its_least_is_refused_before_anything_is_written(name, option, value, monkeypatch, capsys):
+    main = load(name, monkeypatch).main
+    benchmarks = {path: path.stat().st_mtime_ns for path in (ROOT / "benchmarks").rglob("*")}
+    monkeypatch.setattr(sys, "argv", [f"{name}.py", option, value])
+    with pytest.raises(SystemExit) as exit_info:
+        main()
+    assert exit_info.value.code == 2
+    assert f"argument {option}: {value} is not allowed; at least" in capsys.readouterr().err
+    assert {path: path.stat().st_mtime_ns for path in (ROOT / "benchmarks").rglob("*")} == benchmarks
