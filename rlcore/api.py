@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -63,8 +64,17 @@ def train(*overrides: str, run_dir: str | Path | None = None, **keyword_override
     is the CLI's ``hydra.run.dir``. Raises ``BadInput`` for bad input (nothing is written) and
     ``TrainingDiverged`` when a loss or weight becomes non-finite (the last checkpoint is kept).
     """
+    for override in overrides:
+        if not isinstance(override, str):
+            raise BadInput(f"{override!r} is not an override; write key=value strings, e.g. rlcore.train('seed=3')")
+        if override.startswith("-"):
+            raise BadInput(
+                f"{override} is a flag of train.py, not an override; rlcore.train makes one run "
+                "(several: a loop over rlcore.train; a sweep: python train.py -m ...)"
+            )
     overrides = [*overrides, *(f"{key}={_override_text(value)}" for key, value in keyword_overrides.items())]
     if run_dir is not None:
+        _check_path(run_dir)
         overrides.append(f"hydra.run.dir={run_dir}")
     cfg = check(overrides, multirun=False)
     HydraConfig.instance().set_config(cfg)
@@ -82,13 +92,13 @@ def train(*overrides: str, run_dir: str | Path | None = None, **keyword_override
 
 def load(run_dir: str | Path) -> GreedyPolicy:
     """The greedy policy of a run's last checkpoint, obs -> action; raises ``BadInput``."""
-    _, learner = load_run(Path(run_dir))
+    _, learner = load_run(run_dir)
     return GreedyPolicy(learner)
 
 
 def load_run(run_dir: str | Path) -> tuple[Experiment, Learner]:
     """The validated experiment of a run and its learner, restored from ``checkpoint.pt``."""
-    run_dir = Path(run_dir)
+    run_dir = Path(_check_path(run_dir))
     for needed in (".hydra/config.yaml", CHECKPOINT_FILE):
         if not (run_dir / needed).exists():
             raise BadInput(f"run_dir={run_dir} is not allowed; it has no {needed}")
@@ -113,6 +123,13 @@ def load_experiment(run_dir: Path) -> Experiment:
     cfg.trainer = OmegaConf.merge(OmegaConf.structured(TrainerConfig), saved.trainer)
     cfg.seed, cfg.optimized_metric = saved.seed, saved.optimized_metric
     return validate(cfg)
+
+
+def _check_path(run_dir) -> str | os.PathLike:
+    """A run directory is a path: a string or a ``pathlib.Path``."""
+    if not isinstance(run_dir, (str, os.PathLike)):
+        raise BadInput(f"run_dir={run_dir!r} is not allowed; a path (a str or a pathlib.Path)")
+    return run_dir
 
 
 def _override_text(value) -> str:

@@ -166,6 +166,9 @@ def test_train_takes_keyword_overrides_and_resumes_nothing_twice(tmp_path):
         (["seed=0,1"], rlcore.BadInput, "seed=0,1 is a sweep"),
         (["hparams_search=cmaes_optuna"], rlcore.BadInput, "run it with -m"),
         (["algo=nfq", "env=gridworld"], ConfigError, "algo=nfq needs continuous observations"),
+        ([42], rlcore.BadInput, "42 is not an override; write key=value strings"),
+        (["-m", "seed=0,1"], rlcore.BadInput, "-m is a flag of train.py, not an override"),
+        (["--help"], rlcore.BadInput, "--help is a flag of train.py"),
     ],
 )
 def test_train_raises_the_cli_one_line_error_and_writes_nothing(overrides, error, message, tmp_path):
@@ -178,6 +181,10 @@ def test_train_raises_the_cli_one_line_error_and_writes_nothing(overrides, error
 def test_load_names_what_a_run_dir_lacks(tmp_path):
     with pytest.raises(rlcore.BadInput, match="has no .hydra/config.yaml"):
         rlcore.load(tmp_path)
+    for call in (rlcore.load, lambda run_dir: rlcore.train("algo=cmaes", run_dir=run_dir)):
+        with pytest.raises(rlcore.BadInput, match="run_dir=123 is not allowed; a path"):
+            call(123)
+    assert not (Path.cwd() / "123").exists()
 
 
 # -- the command line ----------------------------------------------------------------------------
