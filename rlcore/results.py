@@ -9,12 +9,16 @@ from __future__ import annotations
 
 import csv
 import json
+import logging
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import yaml
 
+from rlcore.errors import BadInput
+
+LOG = logging.getLogger(__name__)
 SUMMARY_FILE = "summary.json"
 METRICS_FILE = "metrics.csv"
 NOT_LABELS = ("seed", "hydra.", "trainer.progress", "trainer.rollout_workers", "experiment", "hparams_search")
@@ -38,8 +42,26 @@ def _overrides(run_dir: Path) -> dict[str, str]:
     for folder in (run_dir, run_dir.parent):  # seed<k> folders of a seeds_per_job run share the job's
         path = folder / ".hydra" / "overrides.yaml"
         if path.exists():
-            return dict(item.split("=", 1) for item in yaml.safe_load(path.read_text()) or [])
+            try:
+                return dict(item.split("=", 1) for item in yaml.safe_load(path.read_text()) or [])
+            except (OSError, UnicodeDecodeError, yaml.YAMLError, AttributeError, TypeError, ValueError) as error:
+                LOG.warning("%s cannot be read (%s): the run is taken without overrides", path, type(error).__name__)
+                return {}
     return {}
+
+
+def _summary(path: Path) -> dict | None:
+    """A run's summary, or None where it has none or it cannot be read (the run counts as unfinished)."""
+    if not path.exists():
+        return None
+    try:
+        summary = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        summary = type(error).__name__
+    if not isinstance(summary, dict):
+        LOG.warning("%s cannot be read (%s): the run counts as unfinished", path, summary)
+        return None
+    return summary
 
 
 def _curves(path: Path) -> dict[str, list[tuple[int, int, float]]]:
@@ -60,9 +82,7 @@ def find_runs(roots: list[Path], with_curves: bool = False) -> list[RunRecord]:
     for root in roots:
         for metrics in sorted(Path(root).rglob(METRICS_FILE)):
             run_dir = metrics.parent
-            summary_path = run_dir / SUMMARY_FILE
-            summary = json.loads(summary_path.read_text()) if summary_path.exists() else None
-            record = RunRecord(run_dir, _overrides(run_dir), summary)
+            record = RunRecord(run_dir, _overrides(run_dir), _summary(run_dir / SUMMARY_FILE))
             if with_curves:
                 record.curves = _curves(metrics)
             records.append(record)
@@ -70,6 +90,10 @@ def find_runs(roots: list[Path], with_curves: bool = False) -> list[RunRecord]:
 
 
 def group(records: list[RunRecord], group_by: str | None = None) -> dict[str, list[RunRecord]]:
+    """The records by label; raises :class:`BadInput` if no record has the ``group_by`` key."""
+    if group_by and not any(group_by in r.overrides or group_by in (r.summary or {}) for r in records):
+        keys = sorted({key for r in records for key in r.overrides})
+        raise BadInput(f"--group-by {group_by}: no run has that override; theirs: {', '.join(keys) or 'none'}")
     groups: dict[str, list[RunRecord]] = defaultdict(list)
     for record in records:
         groups[record.label(group_by)].append(record)

@@ -28,6 +28,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from rlcore.errors import BadInput  # noqa: E402
 from rlcore.provenance import median_iqr, provenance  # noqa: E402
 from rlcore.results import find_runs, group  # noqa: E402
 from rlcore.statistics import failure_interval, iqm, iqm_difference_interval, iqm_interval  # noqa: E402
@@ -156,7 +157,10 @@ def main() -> None:
     finished = [r for r in records if r.summary is not None]
     if not finished:
         raise SystemExit(f"error: no finished run (summary.json) below {', '.join(map(str, args.dirs))}")
-    groups = group(finished, args.group_by)
+    try:
+        groups = group(finished, args.group_by)
+    except BadInput as error:
+        raise SystemExit(f"error: {error}") from None
     labels = sorted(groups)
     if args.order:
         order = args.order.split(",")
@@ -168,7 +172,10 @@ def main() -> None:
     pairs = differences(rows)
 
     out = args.out or args.dirs[0]
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise SystemExit(f"error: --out {out} cannot be made ({error.strerror})") from None
     meta = {**provenance(), "run_commits": sorted({str(r.summary.get("commit")) for r in finished})}
     unfinished = len(records) - len(finished)
     results = {**meta, "metric": args.metric, "unfinished_runs": unfinished, "methods": rows, "differences": pairs}

@@ -25,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy import stats  # noqa: E402
 
+from rlcore.errors import BadInput  # noqa: E402
 from rlcore.results import RunRecord, find_runs, group  # noqa: E402
 
 GRID_POINTS = 200
@@ -90,12 +91,18 @@ def main() -> None:
     if args.by_dir:
         grouped = {d.name: find_runs([d], with_curves=True) for d in args.dirs}
     else:
-        grouped = group(records, args.group_by)
+        try:
+            grouped = group(records, args.group_by)
+        except BadInput as error:
+            raise SystemExit(f"error: {error}") from None
     groups = {label: runs for label, runs in grouped.items() if any(args.tag in r.curves for r in runs)}
     if not groups:
         found = f"; tags logged: {', '.join(tags)}" if tags else ""
         raise SystemExit(f"error: no run below {', '.join(map(str, args.dirs))} logged --tag {args.tag}{found}")
-    plot(groups, args.tag, args.out, args.title, band=not args.no_band)
+    try:
+        plot(groups, args.tag, args.out, args.title, band=not args.no_band)
+    except OSError as error:
+        raise SystemExit(f"error: --out {args.out} cannot be written ({error.strerror})") from None
     print(f"written: {args.out} ({sum(len(r) for r in groups.values())} runs in {len(groups)} groups)")
 
 

@@ -5,6 +5,7 @@ ended in a ZeroDivisionError)."""
 from __future__ import annotations
 
 import importlib.util
+import json
 import sys
 
 import pytest
@@ -55,3 +56,26 @@ def test_a_count_below_its_least_is_refused_before_anything_is_written(name, opt
     assert exit_info.value.code == 2
     assert f"argument {option}: {value} is not allowed; at least" in capsys.readouterr().err
     assert {path: path.stat().st_mtime_ns for path in (ROOT / "benchmarks").rglob("*")} == benchmarks
+
+
+def fake_run(run_dir, overrides: list[str], summary: str | None) -> None:
+    (run_dir / ".hydra").mkdir(parents=True)
+    (run_dir / ".hydra" / "overrides.yaml").write_text("".join(f"- {o}\n" for o in overrides))
+    (run_dir / "metrics.csv").write_text("step,episodes,tag,value\n1,5,eval/mean_reward,10.0\n")
+    if summary is not None:
+        (run_dir / "summary.json").write_text(summary)
+
+
+def test_runs_with_an_unreadable_summary_count_as_unfinished_and_a_group_key_must_exist(tmp_path, caplog):
+    from rlcore.errors import BadInput
+    from rlcore.results import find_runs, group
+
+    fake_run(tmp_path / "a", ["algo=cmaes", "seed=0"], json.dumps({"episodes_to_solve": 40}))
+    fake_run(tmp_path / "b", ["algo=cmaes", "seed=1"], "garbage{")
+    fake_run(tmp_path / "c", ["algo=fd", "seed=0"], None)
+    runs = find_runs([tmp_path])
+    assert [r.summary for r in runs] == [{"episodes_to_solve": 40}, None, None]
+    assert "b/summary.json cannot be read (JSONDecodeError): the run counts as unfinished" in caplog.text
+    assert {label: len(members) for label, members in group(runs, "algo").items()} == {"cmaes": 2, "fd": 1}
+    with pytest.raises(BadInput, match="--group-by algo.gama: no run has that override; theirs: algo, seed"):
+        group(runs, "algo.gama")
