@@ -8,6 +8,7 @@ Sweeps on tuning seeds live in benchmarks/tuning/ and are not listed.
 
 from __future__ import annotations
 
+import argparse
 import json
 
 from rlcore.provenance import ROOT
@@ -22,6 +23,7 @@ PAPERS = {
 
 
 def main() -> None:
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()  # --help, and no stray arguments
     rows = []
     for path in sorted((ROOT / "benchmarks").glob("*.json")):
         result = json.loads(path.read_text())

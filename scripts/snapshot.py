@@ -34,8 +34,11 @@ def main() -> None:
             parser.error(f"--qpos takes {raw.model.nq} values for {args.env}, got {len(args.qpos)}")
         raw.data.qpos[:] = args.qpos
         mujoco.mj_forward(raw.model, raw.data)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    Image.fromarray(env.render()).save(args.out)
+    try:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        Image.fromarray(env.render()).save(args.out)
+    except OSError as error:
+        parser.error(f"--out {args.out} cannot be written ({error.strerror})")
     env.close()
     print(f"wrote {args.out}")
 
