@@ -66,6 +66,9 @@ def group_options(group: str) -> list[str]:
     return sorted(loader.get_group_options(group))
 
 
+PRESET_GROUPS = ("experiment", "hparams_search", "bocsi_csato")  # config groups that set other groups' keys
+
+
 def describe(error: Exception, overrides: list[str]) -> str:
     """One line for a composition or validation error."""
     if isinstance(error, ConfigError):
@@ -89,7 +92,13 @@ def describe(error: Exception, overrides: list[str]) -> str:
             message = str(cause).splitlines()[0]
             if ("not in" in message or "Could not override" in message) and not key.startswith("hydra."):
                 group = key.rsplit(".", 1)[0] if "." in key else ""
-                return str(UnknownKeyError(key, None, _keys(group, overrides)))
+                allowed = _keys(group, overrides)
+                chosen = {o.split("=", 1)[0].lstrip("+~"): o for o in overrides}
+                presets = [chosen[name] for name in PRESET_GROUPS if name in chosen]
+                if key not in chosen and presets:  # set by a preset, for another option of the key's group
+                    option = chosen.get(group.split(".")[0], f"this {group or 'config'}")
+                    return f"{' '.join(presets)} sets {key}, which {option} does not have; allowed keys: {allowed}"
+                return str(UnknownKeyError(key, None, allowed))
             if "could not be converted" in message:
                 value = getattr(cause, "value", None)
                 expected = message.rsplit(" to ", 1)[-1].lower()
@@ -127,7 +136,10 @@ def groups_help() -> str:
 def _keys(group: str, overrides: list[str]) -> str:
     """The keys a group (or, for ``group=""``, the top level) accepts."""
     keep = [o for o in overrides if o.split("=")[0] in config_groups()]
-    cfg = compose(CONFIG_NAME, overrides=keep)
+    try:
+        cfg = compose(CONFIG_NAME, overrides=keep)
+    except (HydraException, OmegaConfBaseException):  # a preset sets a key that this group's option lacks
+        cfg = compose(CONFIG_NAME, overrides=[o for o in keep if o.split("=")[0] == group.split(".")[0]])
     node = cfg[group] if group else cfg
     return ", ".join(key for key in node if key not in ("name", "id"))
 

@@ -103,6 +103,11 @@ BAD_INPUT = [
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["foo=1"], "unknown key 'foo'; allowed keys: algo, env, trainer, seed"),
+    (  # a preset's key that the chosen env lacks (it ended in a traceback)
+        ["experiment=lspi_cartpole", "env=polecar"],
+        "experiment=lspi_cartpole sets env.train_start_spread, which env=polecar does not have; allowed keys: task,",
+    ),
+    (["experiment=nfqca_swingup", "env=standup"], "sets env.observation, which env=standup does not have"),
     (["algo.gamma=abc"], "algo.gamma='abc' is not allowed; expected a value of type float"),
     (["trainer.max_episodes=1.5"], "trainer.max_episodes=1.5 is not allowed; expected a value of type integer"),
     (["algo.gamma=1.5"], "algo.gamma=1.5 is not allowed; 0 < gamma <= 1"),
