@@ -425,6 +425,7 @@ def preflight(argv: list[str]) -> DictConfig | None:
     from it at once, and None for what ``hydra.main`` does itself (a multirun, ``--cfg``, ``--info``,
     ``--hydra-help``, another config path or name). ``--help`` it prints itself, and exits."""
     register_schemas()
+    OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)  # for the help template
     args = parse_command_line(argv)
     if args.help and not args.hydra_help:
         try:
@@ -436,6 +437,8 @@ def preflight(argv: list[str]) -> DictConfig | None:
         raise SystemExit(0)
     if args.hydra_help or args.shell_completion:
         return None
+    if args.cfg == "hydra" and args.resolve:  # Hydra resolves the hydra node alone, without ${algo.name}
+        fail("--cfg hydra --resolve cannot resolve the run dir's ${algo.name} alone; use --cfg all --resolve")
     try:
         cfg = check(args.overrides, args.multirun)
     except BadInput as error:
@@ -451,7 +454,6 @@ def app_help(overrides: list[str]) -> str:
     for a template's ``$APP_CONFIG_GROUPS`` and ``$HYDRA_CONFIG_GROUPS``, which this one does not
     use (it lists the groups with ``${rlcore_groups:}``); that listing copies the config repository
     about 100 times, 3 of the 6.5 s a ``--help`` took."""
-    OmegaConf.register_new_resolver("rlcore_groups", groups_help, replace=True)
     _, _, first = first_combination(overrides)
     with initialize_config_dir(config_dir=str(CONFIG_DIR), version_base="1.3"), one_line_errors(first):
         cfg = compose(CONFIG_NAME, overrides=first, return_hydra_config=True)

@@ -103,6 +103,7 @@ BAD_INPUT = [
     (["algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["+algo.foo=1"], "unknown key 'algo.foo'; allowed keys: gamma,"),
     (["foo=1"], "unknown key 'foo'; allowed keys: algo, env, trainer, seed"),
+    (["--cfg", "hydra", "--resolve"], "--cfg hydra --resolve cannot resolve the run dir's ${algo.name}"),
     (  # a preset's key that the chosen env lacks (it ended in a traceback)
         ["experiment=lspi_cartpole", "env=polecar"],
         "experiment=lspi_cartpole sets env.train_start_spread, which env=polecar does not have; allowed keys: task,",
