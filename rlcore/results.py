@@ -56,12 +56,13 @@ def _summary(path: Path) -> dict | None:
         return None
     try:
         summary = json.loads(path.read_text())
+        if isinstance(summary, dict):
+            return summary
+        reason = f"a JSON {type(summary).__name__}, not an object"
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-        summary = type(error).__name__
-    if not isinstance(summary, dict):
-        LOG.warning("%s cannot be read (%s): the run counts as unfinished", path, summary)
-        return None
-    return summary
+        reason = type(error).__name__
+    LOG.warning("%s cannot be read (%s): the run counts as unfinished", path, reason)
+    return None
 
 
 def _curves(path: Path) -> dict[str, list[tuple[int, int, float]]]:

@@ -3,8 +3,8 @@
     python scripts/bench_gridworld.py [--seeds 10] [--episodes 2000] [--algos qlearning sarsa mc]
 
 Value iteration gives V* and the optimal return from the start (-17). Each learner then runs
-``train.py`` once per seed (``runs/bench/gridworld-<episodes>/<algo>/seed<k>``, one at a time, a finished
-run is not run again) for a fixed budget, with ``stop_when_solved=false`` so that its learning
+``train.py`` once per seed (``runs/bench/gridworld-<episodes>/<algo>/seed<k>``, one at a time; a run
+finished at the same commit is not run again) for a fixed budget, with ``stop_when_solved=false`` so that its learning
 curve covers the whole budget. Per seed: the first evaluation whose greedy episode reaches the goal
 with the optimal return (``episodes_to_solve``), whether the final greedy policy still does, and
 the value error |max_a Q(s, a) - V*(s)| (mean and max over the non-terminal states, logged as
