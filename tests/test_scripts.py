@@ -13,7 +13,7 @@ import pytest
 from .conftest import ROOT
 
 SCRIPTS = sorted((ROOT / "scripts").glob("*.py"))
-# (script, a count set below its least value): every script with a count argument
+# (script, option, a value below its least) for every script that takes counts
 ZERO_COUNTS = [
     ("ball_in_cup_luck", "--samples", "0"),
     ("bench_bicycle", "--tests", "0"),
