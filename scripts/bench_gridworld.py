@@ -4,14 +4,13 @@
 
 Value iteration gives V* and the optimal return from the start (-17). Each learner then runs
 ``train.py`` once per seed (``runs/bench/gridworld-<episodes>/<algo>/seed<k>``, one at a time; a run
-finished at the same commit is not run again) for a fixed budget, with ``stop_when_solved=false`` so that its learning
-curve covers the whole budget. Per seed: the first evaluation whose greedy episode reaches the goal
-with the optimal return (``episodes_to_solve``), whether the final greedy policy still does, and
-the value error |max_a Q(s, a) - V*(s)| (mean and max over the non-terminal states, logged as
-``train/value_error_mean`` / ``train/value_error_max``). Results, with the median learning curve,
-go to ``benchmarks/gridworld.{json,md}`` with the commit and machine; a PNG of the curves too
-when matplotlib is installed (it is not a dependency).
-"""
+finished at the same commit is not run again) for a fixed budget, with ``stop_when_solved=false`` so
+that its learning curve covers the whole budget. Per seed: the first evaluation whose greedy episode
+reaches the goal with the optimal return (``episodes_to_solve``), whether the final greedy policy
+still does, and the value error |max_a Q(s, a) - V*(s)| (mean and max over the non-terminal states,
+logged as ``train/value_error_mean`` / ``train/value_error_max``). Results, with the median learning
+curve, go to ``benchmarks/gridworld.{json,md}`` with the commit and machine; a PNG of the curves too
+when matplotlib is installed (it is not a dependency)."""
 
 from __future__ import annotations
 
