@@ -250,7 +250,9 @@ def test_every_learner_resumes_exactly_from_its_checkpoint(name, tmp_path):
 
     def config(episodes: int):
         settings = [*RESUME_SETTINGS[name], *FEWER_FITS.get(name, []), f"trainer.max_episodes={episodes}"]
-        settings.append("trainer.eval_every=1")
+        # every evaluation runs all its episodes, as the one that ends the first half's budget does
+        # (with eval_stop_at_failure the whole run's evaluation there would end at a failure)
+        settings += ["trainer.eval_every=1", "trainer.eval_stop_at_failure=false"]
         settings += ["trainer.stop_when_solved=false", "trainer.progress=false", "trainer.rollout_workers=1", "seed=5"]
         return compose_train(*settings)
 
