@@ -116,12 +116,13 @@ def test_the_readme_parallel_sweep_runs_with_the_default_rollout_workers(tmp_pat
 @pytest.mark.slow
 def test_a_submitit_job_shares_its_rollouts_with_workers_and_leaves_no_process(tmp_path):
     """A job of submitit's local launcher is a process of its own: its rollout worker starts
-    (after 3 s of rollouts: seed 0 balances the pole for 1000 steps from episode 72 on) and exits
-    with it."""
+    (after 3 s of rollouts: seed 0 balances the pole for 1000 steps from episode 72 on, and its
+    400 episodes train for about 7 s in one process on the 2-core AMD EPYC, 200 for 2.9 s) and
+    exits with it."""
     sweep = tmp_path / "sweep"
     environment, tag = tagged_environment()
     command = [sys.executable, "train.py", "-m", "algo=cmaes", "seed=0", "hydra/launcher=submitit_local"]
-    command += ["trainer.max_episodes=200", "trainer.stop_when_solved=false", "trainer.rollout_workers=2"]
+    command += ["trainer.max_episodes=400", "trainer.stop_when_solved=false", "trainer.rollout_workers=2"]
     command += ["trainer.progress=false", f"hydra.sweep.dir={sweep}"]
     result = subprocess.run(command, cwd=ROOT, env=environment, capture_output=True, text=True)
     assert result.returncode == 0 and "Traceback" not in result.stderr, result.stderr
