@@ -38,7 +38,7 @@ from rlcore.logger import RunLogger
 from rlcore.rollout import Rollouts, RolloutTask
 
 CHECKPOINT_FILE = "checkpoint.pt"
-ROLLOUT_WINDOW = 100  # episodes averaged in rollout/ep_rew_mean, as in Stable-Baselines3
+ROLLOUT_WINDOW = 100  # training episodes averaged in the rollout/ metrics, as in Stable-Baselines3
 EVAL_SEED_OFFSET = 1_000_000  # evaluation start states are seeded apart from training's
 
 
@@ -81,6 +81,7 @@ class Trainer:
         self.progress = Progress()
         self.recent_returns: deque[float] = deque(maxlen=ROLLOUT_WINDOW)
         self.recent_lengths: deque[int] = deque(maxlen=ROLLOUT_WINDOW)
+        self.recent_successes: deque[bool] = deque(maxlen=ROLLOUT_WINDOW)
         self.env.reset(seed=seed)
         self.env.action_space.seed(seed)
 
@@ -97,10 +98,11 @@ class Trainer:
         while not self._done():
             episodes, losses = self._episodic_iteration() if self.episodic else self._step_based_iteration()
             check_finite_losses(losses)
-            for episode_return, length in episodes:
+            for episode_return, length, success in episodes:
                 self.recent_returns.append(episode_return)
                 self.recent_lengths.append(length)
-            iteration_steps = sum(length for _, length in episodes)
+                self.recent_successes.append(success)
+            iteration_steps = sum(length for _, length, _ in episodes)
             progress.episodes += len(episodes)
             progress.steps += iteration_steps
             session_steps += iteration_steps
@@ -110,6 +112,7 @@ class Trainer:
             metrics = {
                 "rollout/ep_rew_mean": float(np.mean(self.recent_returns)),
                 "rollout/ep_len_mean": float(np.mean(self.recent_lengths)),
+                "rollout/success_rate": float(np.mean(self.recent_successes)),
                 **{f"train/{name}": value for name, value in losses.items()},
                 "time/fps": session_steps / max(elapsed, 1e-9),
                 "time/episodes": progress.episodes,
@@ -131,14 +134,11 @@ class Trainer:
         bar.close()
         return progress
 
-    def _step_based_iteration(self) -> tuple[list[tuple[float, int]], dict[str, float]]:
-        episodes = []
-        for _ in range(self.config.episodes_per_iteration):
-            episode_return, length, _ = self._run_episode(self.env, explore=True)
-            episodes.append((episode_return, length))
+    def _step_based_iteration(self) -> tuple[list[tuple[float, int, bool]], dict[str, float]]:
+        episodes = [self._run_episode(self.env, explore=True) for _ in range(self.config.episodes_per_iteration)]
         return episodes, self.algo.update()
 
-    def _episodic_iteration(self) -> tuple[list[tuple[float, int]], dict[str, float]]:
+    def _episodic_iteration(self) -> tuple[list[tuple[float, int, bool]], dict[str, float]]:
         tasks = self.algo.ask()
         # Common random numbers: the whole population starts from one state, new every iteration,
         # so that its returns differ by the policies and not by the start states.
@@ -147,7 +147,7 @@ class Trainer:
         losses = self.algo.tell(episodes)
         if not np.isfinite(self.algo.greedy_parameters()).all():
             raise TrainingDiverged("the policy parameters became non-finite")
-        return [(e.episode_return, e.length) for e in episodes], losses
+        return [(e.episode_return, e.length, e.success) for e in episodes], losses
 
     def _evaluation_due(self) -> bool:
         """Every ``eval_every`` iterations; once solved, only if ``eval_after_solved``."""
@@ -165,13 +165,13 @@ class Trainer:
         converged = not config.stop_when_converged or progress.episodes_to_converge is not None
         return solved and converged
 
-    def _test_convergence(self, episodes: list[tuple[float, int]], metrics: dict[str, float]) -> None:
+    def _test_convergence(self, episodes: list[tuple[float, int, bool]], metrics: dict[str, float]) -> None:
         """Set ``episodes_to_converge`` the first time the learner's convergence test fires."""
         config, progress = self.config, self.progress
         if progress.episodes_to_converge is not None:
             return
         if config.convergence_test == "return_change":
-            value = float(np.mean([episode_return for episode_return, _ in episodes]))
+            value = float(np.mean([episode_return for episode_return, *_ in episodes]))
         elif config.convergence_test in metrics:
             value = metrics[config.convergence_test]
         else:
@@ -249,6 +249,7 @@ class Trainer:
             "progress": vars(self.progress).copy(),
             "recent_returns": list(self.recent_returns),
             "recent_lengths": list(self.recent_lengths),
+            "recent_successes": list(self.recent_successes),
             "rng": {
                 "python": random.getstate(),
                 "numpy": np.random.get_state(),
@@ -275,6 +276,7 @@ class Trainer:
         self.progress = Progress(**state["progress"])
         self.recent_returns.extend(state["recent_returns"])
         self.recent_lengths.extend(state["recent_lengths"])
+        self.recent_successes.extend(state.get("recent_successes", []))  # absent: written before it was logged
         rng = state["rng"]
         random.setstate(rng["python"])
         np.random.set_state(rng["numpy"])

@@ -11,11 +11,12 @@ import csv
 import pytest
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from .conftest import read_summary, train, train_in_process
+from .conftest import logged, read_summary, train, train_in_process
 
 SB3_TAGS = {
     "rollout/ep_rew_mean",
     "rollout/ep_len_mean",
+    "rollout/success_rate",
     "eval/mean_reward",
     "eval/mean_ep_length",
     "eval/success_rate",
@@ -56,6 +57,31 @@ def test_algorithm_balances_the_pole(run_dir, overrides, budget, loss_tags):
         p for p in run_dir.iterdir() if p.is_dir() and p.name[0].isdigit()
     ]
     assert "_hparams_/experiment" in events.PluginTagToContent("hparams")
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [
+        ["algo=cmaes", "trainer.rollout_workers=1", "trainer.max_episodes=200"],  # solves at 72
+        ["experiment=hierarchical_standup_demo", "trainer.max_episodes=40"],  # demonstrated: stands at once
+    ],
+    ids=["episodic", "step-based"],
+)
+def test_the_training_success_rate_is_the_share_of_the_last_100_training_episodes(tmp_path, overrides):
+    """``rollout/success_rate``: how many of the last 100 training episodes ended in the env's success."""
+    run_dir = tmp_path / "run"
+    train_in_process(run_dir, *overrides, "trainer.stop_when_solved=false", "seed=0")
+    rates, episodes = logged(run_dir, "rollout/success_rate"), logged(run_dir, "time/episodes")
+    assert len(rates) == len(episodes) == read_summary(run_dir)["iterations"]
+    for rate, n in zip(rates, episodes, strict=True):
+        successes = rate * min(n, 100)
+        assert abs(successes - round(successes)) < 1e-9, (rate, n)  # a count over the window
+    if "algo=cmaes" in overrides:
+        assert rates[0] == 0.0  # an untrained linear policy does not balance for 20 s
+        assert rates[-1] > 0.5  # after the solve most episodes balance
+    else:
+        assert rates[0] > 0.5  # the first training trials follow the demonstration up
+        assert rates[-1] > 0.5
 
 
 def eval_rows(run_dir) -> list[tuple[int, float]]:

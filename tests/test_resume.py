@@ -15,7 +15,7 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from rlcore.cli import run_job
 
-from .conftest import ROOT, compose_train, read_summary, train, train_command, train_in_process
+from .conftest import ROOT, compose_train, logged, read_summary, train, train_command, train_in_process
 
 # NFQ (networks, a transition buffer, Rprop state to resume) with small fits: 2 fitted-Q iterations of at
 # most 20 epochs per update; 8 updates of 5 episodes, never stopping early.
@@ -95,7 +95,7 @@ def test_killed_run_resumes_from_its_checkpoint(uninterrupted, tmp_path, sig):
     # TensorBoard: every curve continues with no duplicated and no missing step.
     expected_curves, curves = scalars(uninterrupted), scalars(run_dir)
     assert curves.keys() == expected_curves.keys()
-    for tag in ["rollout/ep_rew_mean", "eval/mean_reward", "train/q_loss", "time/episodes"]:
+    for tag in ["rollout/ep_rew_mean", "rollout/success_rate", "eval/mean_reward", "train/q_loss", "time/episodes"]:
         assert curves[tag] == expected_curves[tag], tag
     # metrics.csv holds each (step, tag) once.
     with open(run_dir / "metrics.csv") as f:
@@ -172,11 +172,13 @@ def test_resuming_with_other_settings_is_refused(tmp_path):
 
 @pytest.mark.slow
 def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
-    """A checkpoint written before ``env.train_start_spread`` existed lacks it in its identity."""
+    """A checkpoint written before ``env.train_start_spread`` existed lacks it in its identity; one
+    written before ``rollout/success_rate`` was logged lacks that window of training episodes."""
     run_dir = tmp_path / "run"
     interrupt_after(run_dir, 1, signal.SIGKILL)
     checkpoint = torch.load(run_dir / "checkpoint.pt", weights_only=False)
     del checkpoint["identity"]["env/train_start_spread"]
+    del checkpoint["recent_successes"]
     torch.save(checkpoint, run_dir / "checkpoint.pt")
 
     other_value = train(run_dir, *SHORT_RUN, "env.train_start_spread=[1,1,1,1]", check=False)
@@ -187,6 +189,7 @@ def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
     )
     assert train(run_dir, *SHORT_RUN).returncode == 0
     assert read_summary(run_dir)["total_episodes"] == 40
+    assert len(logged(run_dir, "rollout/success_rate")) == 8  # one per update, the window refilled
 
 
 @pytest.mark.slow
