@@ -235,6 +235,7 @@ def train_in(cfg: DictConfig, experiment: Experiment, run_dir: Path) -> float:
         "episodes_to_converge": progress.episodes_to_converge,
         "total_episodes": progress.episodes,
         "total_steps": progress.steps,
+        "training_successes": progress.training_successes,
         "iterations": progress.iterations,
         "final_eval_return": progress.last_eval_return,
         "wall_time_s": round(progress.wall_time_s, 3),

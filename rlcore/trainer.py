@@ -49,6 +49,7 @@ class Progress:
     iterations: int = 0
     episodes: int = 0
     steps: int = 0
+    training_successes: int = 0  # training episodes that ended in the env's success
     episodes_to_solve: int | None = None
     last_eval_return: float | None = None
     last_eval_iteration: int | None = None
@@ -104,6 +105,7 @@ class Trainer:
                 self.recent_successes.append(success)
             iteration_steps = sum(length for _, length, _ in episodes)
             progress.episodes += len(episodes)
+            progress.training_successes += sum(success for *_, success in episodes)
             progress.steps += iteration_steps
             session_steps += iteration_steps
             progress.iterations += 1

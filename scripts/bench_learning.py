@@ -57,7 +57,7 @@ def main() -> None:
     (out / f"{name}.json").write_text(json.dumps(result, indent=2) + "\n")
     rows = "\n".join(
         f"| {s['seed']} | {s['episodes_to_solve']} | {s['total_episodes']} | {s['total_steps']} "
-        f"| {s['final_eval_return']:.1f} | {s['wall_time_s']:.1f} |"
+        f"| {s.get('training_successes', '-')} | {s['final_eval_return']:.1f} | {s['wall_time_s']:.1f} |"
         for s in summaries
     )
     table = (
@@ -67,8 +67,8 @@ def main() -> None:
         f"- solved: **{statistics['solved']}/{args.seeds}** seeds\n"
         f"- episodes to solve (solved seeds): median **{median:g}**, IQR {q25:g}-{q75:g}\n"
         f"- wall time per run: median **{wall_median:.1f} s**, IQR {wall_q25:.1f}-{wall_q75:.1f} s\n\n"
-        "| seed | episodes_to_solve | total_episodes | total_steps | final_eval_return | wall_time_s |\n"
-        f"|---|---|---|---|---|---|\n{rows}\n"
+        "| seed | episodes_to_solve | total_episodes | total_steps | training_successes | final_eval_return "
+        f"| wall_time_s |\n|---|---|---|---|---|---|---|\n{rows}\n"
     )
     (out / f"{name}.md").write_text(table)
     print(table)

@@ -72,7 +72,8 @@ def test_the_training_success_rate_is_the_share_of_the_last_100_training_episode
     run_dir = tmp_path / "run"
     train_in_process(run_dir, *overrides, "trainer.stop_when_solved=false", "seed=0")
     rates, episodes = logged(run_dir, "rollout/success_rate"), logged(run_dir, "time/episodes")
-    assert len(rates) == len(episodes) == read_summary(run_dir)["iterations"]
+    summary = read_summary(run_dir)
+    assert len(rates) == len(episodes) == summary["iterations"]
     for rate, n in zip(rates, episodes, strict=True):
         successes = rate * min(n, 100)
         assert abs(successes - round(successes)) < 1e-9, (rate, n)  # a count over the window
@@ -82,6 +83,7 @@ def test_the_training_success_rate_is_the_share_of_the_last_100_training_episode
     else:
         assert rates[0] > 0.5  # the first training trials follow the demonstration up
         assert rates[-1] > 0.5
+        assert summary["training_successes"] == round(rates[-1] * 40)  # 40 episodes: all in the window
 
 
 def eval_rows(run_dir) -> list[tuple[int, float]]:

@@ -27,7 +27,14 @@ SHORT_RUN = [
     "trainer.stop_when_solved=false",
     "seed=7",
 ]
-RESULT_KEYS = ["episodes_to_solve", "total_episodes", "total_steps", "iterations", "final_eval_return"]
+RESULT_KEYS = [
+    "episodes_to_solve",
+    "total_episodes",
+    "total_steps",
+    "training_successes",
+    "iterations",
+    "final_eval_return",
+]
 
 
 def scalars(run_dir: Path) -> dict[str, list[tuple[int, float]]]:
