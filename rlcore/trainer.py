@@ -40,6 +40,7 @@ from rlcore.rollout import Rollouts, RolloutTask
 CHECKPOINT_FILE = "checkpoint.pt"
 ROLLOUT_WINDOW = 100  # training episodes averaged in the rollout/ metrics, as in Stable-Baselines3
 EVAL_SEED_OFFSET = 1_000_000  # evaluation start states are seeded apart from training's
+Outcome = tuple[float, int, bool]  # an episode's return, length and success
 
 
 @dataclass
@@ -136,11 +137,11 @@ class Trainer:
         bar.close()
         return progress
 
-    def _step_based_iteration(self) -> tuple[list[tuple[float, int, bool]], dict[str, float]]:
+    def _step_based_iteration(self) -> tuple[list[Outcome], dict[str, float]]:
         episodes = [self._run_episode(self.env, explore=True) for _ in range(self.config.episodes_per_iteration)]
         return episodes, self.algo.update()
 
-    def _episodic_iteration(self) -> tuple[list[tuple[float, int, bool]], dict[str, float]]:
+    def _episodic_iteration(self) -> tuple[list[Outcome], dict[str, float]]:
         tasks = self.algo.ask()
         # Common random numbers: the whole population starts from one state, new every iteration,
         # so that its returns differ by the policies and not by the start states.
@@ -167,7 +168,7 @@ class Trainer:
         converged = not config.stop_when_converged or progress.episodes_to_converge is not None
         return solved and converged
 
-    def _test_convergence(self, episodes: list[tuple[float, int, bool]], metrics: dict[str, float]) -> None:
+    def _test_convergence(self, episodes: list[Outcome], metrics: dict[str, float]) -> None:
         """Set ``episodes_to_converge`` the first time the learner's convergence test fires."""
         config, progress = self.config, self.progress
         if progress.episodes_to_converge is not None:
@@ -192,7 +193,7 @@ class Trainer:
         if converged:
             progress.episodes_to_converge = progress.episodes
 
-    def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> tuple[float, int, bool]:
+    def _run_episode(self, env: gym.Env, explore: bool, seed: int | None = None) -> Outcome:
         algo = self.algo
         algo.start_episode(explore)
         episode = run_episode(env, lambda obs: algo.act(obs, explore), seed, algo.observe if explore else None)
@@ -234,7 +235,7 @@ class Trainer:
         """Successful evaluation episodes that solve the task: ``eval_success_threshold`` of them."""
         return math.ceil(self.config.eval_success_threshold * self.config.eval_episodes - 1e-9)
 
-    def _greedy_episodes(self, seeds: list[int]) -> list[tuple[float, int, bool]]:
+    def _greedy_episodes(self, seeds: list[int]) -> list[Outcome]:
         """(return, length, success) of the greedy policy from each seeded start state."""
         if self.episodic:
             theta = self.algo.greedy_parameters()

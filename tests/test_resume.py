@@ -196,7 +196,7 @@ def test_checkpoint_without_a_newer_key_resumes_at_its_default(tmp_path):
     )
     assert train(run_dir, *SHORT_RUN).returncode == 0
     assert read_summary(run_dir)["total_episodes"] == 40
-    assert len(logged(run_dir, "rollout/success_rate")) == 8  # one per update, the window refilled
+    assert len(logged(run_dir, "rollout/success_rate")) == 8  # one per update, before and after the resume
 
 
 @pytest.mark.slow
