@@ -79,3 +79,20 @@ def test_runs_with_an_unreadable_summary_count_as_unfinished_and_a_group_key_mus
     assert {label: len(members) for label, members in group(runs, "algo").items()} == {"cmaes": 2, "fd": 1}
     with pytest.raises(BadInput, match="--group-by algo.gama: no run has that override; theirs: algo, seed"):
         group(runs, "algo.gama")
+
+
+@pytest.mark.parametrize(
+    "flags,machine",
+    [
+        ("fpu sse2 avx2 avx512f avx512vl", "AMD EPYC (AVX-512)"),
+        ("fpu sse2 avx2", "AMD EPYC (AVX2)"),
+        ("fpu", "AMD EPYC"),
+    ],
+)
+def test_the_machine_names_its_widest_vector_extension(tmp_path, flags, machine):
+    """Kernels of two vector widths round differently, so a result names the one its CPU has."""
+    from rlcore.provenance import cpu_model
+
+    cpuinfo = tmp_path / "cpuinfo"
+    cpuinfo.write_text(f"processor\t: 0\nmodel name\t: AMD EPYC\nflags\t\t: {flags}\n")
+    assert cpu_model(cpuinfo) == machine
