@@ -88,3 +88,83 @@ def minimise_rprop(
             if epochs_without_improvement >= patience:
                 break
     return loss_value, epochs
+
+
+def minimise_lbfgs(
+    loss_fn: Callable[[], torch.Tensor],
+    parameters: Iterable[torch.nn.Parameter],
+    max_iterations: int,
+    history: int = 20,
+    tolerance: float = 1e-9,
+) -> tuple[float, int]:
+    """Minimise ``loss_fn()`` over ``parameters`` with full-batch L-BFGS (Nocedal & Wright 2006,
+    Algorithms 7.4 and 7.5), all weights as one vector.
+
+    Each iteration takes the two-loop recursion's quasi-Newton direction d from the last
+    ``history`` steps (the first iteration the negative gradient, scaled so that its elements sum
+    to at most 1 in size), and then the longest step t of 1, 1/2, 1/4, ... that decreases the
+    loss enough: f(w + t d) <= f(w) + 1e-4 t g^T d (Armijo's condition), and strictly. The fit
+    ends after ``max_iterations`` iterations, once no gradient element is larger than
+    ``tolerance``, or when 10 halvings find no such step (the loss has converged). Returns the
+    last loss and the number of loss and gradient evaluations. A non-finite loss ends the fit at
+    once and is returned as it is.
+
+    ``torch.optim.LBFGS`` would do as well, but the first ``torch.optim`` optimiser a process
+    builds imports ``torch._dynamo``, about 4 s on the 2-core machine.
+    """
+    parameters = list(parameters)
+    sizes = [parameter.numel() for parameter in parameters]
+
+    def set_weights(weights: torch.Tensor) -> None:
+        with torch.no_grad():
+            for parameter, part in zip(parameters, weights.split(sizes), strict=True):
+                parameter.copy_(part.view_as(parameter))
+
+    def loss_and_gradient() -> tuple[float, torch.Tensor | None]:
+        for parameter in parameters:
+            parameter.grad = None
+        loss = loss_fn()
+        value = float(loss.detach())
+        if value != value or value in (float("inf"), float("-inf")):
+            return value, None
+        loss.backward()
+        return value, torch.cat([parameter.grad.reshape(-1) for parameter in parameters])
+
+    weights = torch.cat([parameter.detach().reshape(-1) for parameter in parameters])
+    loss, gradient = loss_and_gradient()
+    evaluations = 1
+    memory: list[tuple[torch.Tensor, torch.Tensor, float]] = []  # (s, y, 1 / y^T s), the oldest first
+    for iteration in range(max_iterations):
+        if gradient is None or float(gradient.abs().max()) <= tolerance:
+            break
+        direction, alphas = -gradient, []
+        for s, y, rho in reversed(memory):
+            alphas.append(rho * float(s @ direction))
+            direction = direction - alphas[-1] * y
+        if memory:
+            s, y, _ = memory[-1]
+            direction = direction * (float(s @ y) / float(y @ y))
+        for (s, y, rho), alpha in zip(memory, reversed(alphas), strict=True):
+            direction = direction + (alpha - rho * float(y @ direction)) * s
+        slope = float(gradient @ direction)
+        if slope >= 0:  # not downhill (rounding): start the memory afresh
+            memory, direction = [], -gradient
+            slope = float(gradient @ direction)
+        step_size = 1.0 if iteration else min(1.0, 1.0 / float(gradient.abs().sum()))
+        for _ in range(10):
+            set_weights(weights + step_size * direction)
+            new_loss, new_gradient = loss_and_gradient()
+            evaluations += 1
+            if new_gradient is None:
+                return new_loss, evaluations
+            if new_loss < loss and new_loss <= loss + 1e-4 * step_size * slope:
+                break
+            step_size /= 2
+        else:
+            set_weights(weights)
+            return loss, evaluations
+        s, y = step_size * direction, new_gradient - gradient
+        if float(y @ s) > 1e-10:  # the curvature condition; otherwise the pair would spoil the recursion
+            memory = [*memory, (s, y, 1.0 / float(y @ s))][-history:]
+        weights, loss, gradient = weights + s, new_loss, new_gradient
+    return loss, evaluations

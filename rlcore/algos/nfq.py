@@ -5,7 +5,9 @@ Seed 000, p.7-9. Each update, on *all* transitions collected so far (or, with
 ``q_iterations`` times:
 
 1. targets  y_i = r_i + gamma * max_a Q(s'_i, a)      (y_i = r_i when s'_i is terminal)
-2. fit Q(s_i, a_i) ~ y_i by supervised learning: full-batch Rprop until the loss stops falling;
+2. fit Q(s_i, a_i) ~ y_i by supervised learning: full-batch Rprop until the loss stops falling
+   (Riedmiller's choice), or, with ``optimizer=lbfgs``, a few full-batch L-BFGS iterations,
+   each of which moves about as far as many Rprop epochs;
 
 then collect more episodes with the epsilon-greedy policy and start over. Several fitted-Q
 iterations per batch of episodes carry values back that many steps before new data is collected.
@@ -27,8 +29,10 @@ from rlcore import sizes
 from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
-from rlcore.fitting import minimise_rprop
+from rlcore.fitting import minimise_lbfgs, minimise_rprop
 from rlcore.networks import ACTIVATIONS, Standardizer, mlp
+
+OPTIMIZERS = ("rprop", "lbfgs")  # how each fit minimises the TD loss (rlcore/fitting.py)
 
 
 @dataclass
@@ -39,6 +43,7 @@ class NFQConfig:
     activation: str = "tanh"
     epsilon: float = 0.1
     q_iterations: int = 10
+    optimizer: str = "rprop"
     max_epochs: int = 100
     tolerance: float = 1e-4
     patience: int = 10
@@ -51,6 +56,7 @@ class NFQConfig:
         require(self.activation in ACTIVATIONS, "activation", self.activation, f"one of {sorted(ACTIVATIONS)}")
         require(0 <= self.epsilon <= 1, "epsilon", self.epsilon, "0 <= epsilon <= 1")
         require(self.q_iterations >= 1, "q_iterations", self.q_iterations, "q_iterations >= 1")
+        require(self.optimizer in OPTIMIZERS, "optimizer", self.optimizer, f"one of {list(OPTIMIZERS)}")
         require(self.max_epochs >= 1, "max_epochs", self.max_epochs, "max_epochs >= 1")
         require(self.tolerance >= 0, "tolerance", self.tolerance, "tolerance >= 0")
         require(self.patience >= 1, "patience", self.patience, "patience >= 1")
@@ -103,9 +109,12 @@ class NFQ(StepLearner):
             def td_loss(targets=targets) -> torch.Tensor:
                 return nn.functional.mse_loss(q_network(inputs).gather(1, actions).squeeze(1), targets)
 
-            loss, epochs = minimise_rprop(
-                td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
-            )
+            if config.optimizer == "lbfgs":
+                loss, epochs = minimise_lbfgs(td_loss, q_network.parameters(), config.max_epochs)
+            else:
+                loss, epochs = minimise_rprop(
+                    td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
+                )
         losses = {"q_loss": loss, "fit_epochs": float(epochs)}
         check_finite_weights(self.q)
         return losses
