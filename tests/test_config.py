@@ -116,6 +116,7 @@ BAD_INPUT = [
     (["algo.critic_epochs=0"], "algo.critic_epochs=0 is not allowed; critic_epochs >= 1"),
     (["algo.exploration_noise=-0.1"], "algo.exploration_noise=-0.1 is not allowed"),
     (["experiment=nfq_cartpole", "algo.epsilon=2"], "algo.epsilon=2.0 is not allowed; 0 <= epsilon <= 1"),
+    (["experiment=nfq_cartpole", "algo.optimizer=adam"], "algo.optimizer='adam' is not allowed; one of ['rprop',"),
     (["trainer.max_episodes=-1"], "trainer.max_episodes=-1 is not allowed; max_episodes >= 1"),
     (["seed=-3"], "seed=-3 is not allowed; seed >= 0"),
     (["env.task=fly"], "env.task='fly' is not allowed; one of ['balance', 'swingup']"),

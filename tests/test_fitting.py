@@ -1,4 +1,4 @@
-"""The flat Rprop of rlcore/fitting.py against torch.optim.Rprop, and the fit's stopping rules."""
+"""The flat Rprop of rlcore/fitting.py against torch.optim.Rprop, the L-BFGS fit, and the fits' stopping rules."""
 
 import copy
 
@@ -6,7 +6,7 @@ import pytest
 import torch
 from torch import nn
 
-from rlcore.fitting import FlatRprop, minimise_rprop
+from rlcore.fitting import FlatRprop, minimise_lbfgs, minimise_rprop
 from rlcore.networks import mlp
 
 
@@ -55,3 +55,37 @@ def test_a_fit_stops_once_the_loss_stops_improving_and_on_a_non_finite_loss():
     assert 3 < epochs < 10_000
     value, epochs = minimise_rprop(lambda: loss(net) * float("nan"), net.parameters(), max_epochs=50)
     assert epochs == 1 and value != value
+
+
+def test_lbfgs_solves_a_quadratic_and_stops_once_converged():
+    generator = torch.Generator().manual_seed(0)
+    matrix = torch.randn(10, 10, generator=generator)
+    matrix = matrix @ matrix.T + torch.eye(10)  # positive definite: one minimum, at matrix^-1 b
+    b = torch.randn(10, generator=generator)
+    weights = nn.Parameter(torch.zeros(10))
+
+    def quadratic() -> torch.Tensor:
+        return 0.5 * weights @ matrix @ weights - b @ weights
+
+    _, evaluations = minimise_lbfgs(quadratic, [weights], 100, tolerance=1e-6)
+    assert torch.allclose(weights.detach(), torch.linalg.solve(matrix, b), atol=1e-3)
+    assert evaluations < 100  # it stopped once no step decreased the loss, not at the 100 iterations
+
+
+def test_lbfgs_fits_in_50_iterations_about_as_well_as_rprop_in_100_epochs():
+    net, loss = regression()
+    reference = copy.deepcopy(net)
+    initial_loss = loss(net).item()
+    lbfgs_loss, evaluations = minimise_lbfgs(lambda: loss(net), net.parameters(), 50)
+    rprop_loss, _ = minimise_rprop(lambda: loss(reference), reference.parameters(), 100, tolerance=0.0)
+    assert 50 <= evaluations <= 75  # about one loss and gradient per iteration
+    assert lbfgs_loss < 0.9 * initial_loss and rprop_loss < 0.9 * initial_loss
+    assert lbfgs_loss < 1.5 * rprop_loss
+
+
+def test_lbfgs_stops_at_a_non_finite_loss_without_moving_the_weights():
+    net, loss = regression()
+    before = [parameter.detach().clone() for parameter in net.parameters()]
+    value, evaluations = minimise_lbfgs(lambda: loss(net) * float("nan"), net.parameters(), 50)
+    assert evaluations == 1 and value != value
+    assert all(torch.equal(a, b) for a, b in zip(before, net.parameters(), strict=True))

@@ -32,9 +32,11 @@ SB3_TAGS = {
         # seed 8 solves at 25 episodes and seed 4 at 10 on a 2-core AMD EPYC (seed 0: 145 and 120, at
         # about 18 and 26 times the training time); the budgets leave room for another machine's rounding
         (["experiment=nfq_cartpole", "seed=8"], 60, {"train/q_loss"}),
+        # the L-BFGS fit: seed 13 solves at 30 (seed 8: not within 300)
+        (["experiment=nfq_cartpole", "algo.optimizer=lbfgs", "algo.max_epochs=10", "seed=13"], 60, {"train/q_loss"}),
         (["algo=nfqca", "seed=4"], 150, {"train/critic_loss", "train/actor_loss"}),
     ],
-    ids=["nfq", "nfqca"],
+    ids=["nfq", "nfq-lbfgs", "nfqca"],
 )
 def test_algorithm_balances_the_pole(run_dir, overrides, budget, loss_tags):
     result = train(run_dir, *overrides, f"trainer.max_episodes={budget}")
