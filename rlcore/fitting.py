@@ -1,8 +1,10 @@
-"""Batch fitting with Rprop, as NFQ and NFQCA train their networks (Riedmiller 2005, sec. 2.3).
+"""Batch fitting with Rprop, as NFQ and NFQCA train their networks (Riedmiller 2005, sec. 2.3),
+or with L-BFGS (NFQ's ``optimizer=lbfgs``).
 
-Each call trains on the *whole* data set, full batch, with a fresh Rprop optimiser for up to
-``max_epochs`` epochs, and stops early once the loss has not improved by a relative
-``tolerance`` for ``patience`` epochs: training to convergence, not one epoch per iteration.
+Each call trains on the *whole* data set, full batch, with a fresh optimiser: Rprop for up to
+``max_epochs`` epochs, stopping early once the loss has not improved by a relative
+``tolerance`` for ``patience`` epochs (training to convergence, not one epoch per iteration), or
+L-BFGS for up to ``max_iterations`` iterations.
 """
 
 from __future__ import annotations
@@ -109,8 +111,8 @@ def minimise_lbfgs(
     last loss and the number of loss and gradient evaluations. A non-finite loss ends the fit at
     once and is returned as it is.
 
-    ``torch.optim.LBFGS`` would do as well, but the first ``torch.optim`` optimiser a process
-    builds imports ``torch._dynamo``, about 4 s on the 2-core machine.
+    Not ``torch.optim.LBFGS``: the first ``torch.optim`` optimiser a process builds imports
+    ``torch._dynamo``, about 4 s on the 2-core machine, a third of a short NFQ run.
     """
     parameters = list(parameters)
     sizes = [parameter.numel() for parameter in parameters]
