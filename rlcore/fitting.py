@@ -9,6 +9,7 @@ L-BFGS for up to ``max_iterations`` iterations.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 
 import torch
@@ -78,7 +79,7 @@ def minimise_rprop(
         optimizer.zero_grad()
         loss = loss_fn()
         loss_value = float(loss.detach())
-        if loss_value != loss_value or loss_value in (float("inf"), float("-inf")):
+        if not math.isfinite(loss_value):
             break
         loss.backward()
         optimizer.step()
@@ -127,7 +128,7 @@ def minimise_lbfgs(
             parameter.grad = None
         loss = loss_fn()
         value = float(loss.detach())
-        if value != value or value in (float("inf"), float("-inf")):
+        if not math.isfinite(value):
             return value, None
         loss.backward()
         return value, torch.cat([parameter.grad.reshape(-1) for parameter in parameters])
