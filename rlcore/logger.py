@@ -9,15 +9,14 @@ not rows -- garbage, a line cut off by a kill -- are dropped then).
 
 from __future__ import annotations
 
-import contextlib
 import csv
 import os
-import signal
-import threading
 from pathlib import Path
 
 from torch.utils.tensorboard import SummaryWriter
 from torch.utils.tensorboard.summary import hparams
+
+from rlcore.interrupts import interrupts_held
 
 METRICS_FILE = "metrics.csv"
 CSV_COLUMNS = ("step", "episodes", "tag", "value")
@@ -30,29 +29,6 @@ def _step(row: dict) -> int | None:
         return int(row["step"])
     except (TypeError, ValueError, KeyError):
         return None
-
-
-@contextlib.contextmanager
-def interrupts_held():
-    """Ctrl-C and SIGTERM (which rlcore turns into a Ctrl-C) take effect once the block has run.
-
-    TensorBoard's writer hands each event to a thread through a queue. A KeyboardInterrupt raised
-    inside that queue's ``put`` can lose the wake-up of the waiting thread, and the run's closing
-    writer then hung for up to the writer's flush period of 120 s (3 in 130 interrupts seen here).
-    """
-    if threading.current_thread() is not threading.main_thread():  # handlers belong to the main thread
-        yield
-        return
-    received = []
-    held = (signal.SIGINT, signal.SIGTERM)
-    previous = {signum: signal.signal(signum, lambda signum, frame: received.append(signum)) for signum in held}
-    try:
-        yield
-    finally:
-        for signum, handler in previous.items():
-            signal.signal(signum, handler)
-        for signum in received:  # delivered again, now to the handler it was meant for
-            signal.raise_signal(signum)
 
 
 class RunLogger:

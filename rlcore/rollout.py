@@ -34,6 +34,7 @@ import numpy as np
 
 import rlcore.envs  # noqa: F401  (registers the rlcore/* environments, also in worker processes)
 from rlcore.episode import Episode, run_episode
+from rlcore.interrupts import interrupts_held
 
 EXPLORATIONS = ("gaussian", "sde")
 # Once this process has spent this long rolling out, the workers start (each in about 0.5 s of CPU
@@ -168,7 +169,8 @@ class _Worker:
         context = multiprocessing.get_context("spawn")
         self.connection, child_end = context.Pipe()
         self.process = context.Process(target=_serve, args=(child_end, env_id, env_kwargs, layout), daemon=True)
-        self.process.start()
+        with interrupts_held():  # a Ctrl-C inside the start would leave the child without its start-up data
+            self.process.start()
         child_end.close()
         self.ready = False
 

@@ -158,3 +158,35 @@ def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tm
         signal.signal(signal.SIGTERM, previous)
     rows = (tmp_path / "metrics.csv").read_text().splitlines()
     assert rows[1:] == ["1,1,first,1.0", "1,1,second,2.0"]  # both written: the interrupt waited
+
+
+# Ctrl-C right after a rollout worker's spawn, before multiprocessing hands the child its start-up
+# data: the start completes first, then the interrupt takes effect
+INTERRUPTED_START = """
+import multiprocessing.resource_tracker, multiprocessing.util, os, signal
+from rlcore.rollout import PolicyLayout, _Worker
+
+multiprocessing.resource_tracker.ensure_running()  # its own spawn is not the one under test
+spawn = multiprocessing.util.spawnv_passfds
+
+def spawn_then_interrupt(*args):
+    pid = spawn(*args)
+    os.kill(os.getpid(), signal.SIGINT)
+    return pid
+
+multiprocessing.util.spawnv_passfds = spawn_then_interrupt
+try:
+    _Worker("rlcore/CartPole-v0", {}, PolicyLayout(obs_dim=4, action_dim=1))
+except KeyboardInterrupt:
+    raise SystemExit(3)
+"""
+
+
+def test_an_interrupt_while_a_worker_starts_leaves_no_traceback_and_no_process():
+    environment, tag = tagged_environment()
+    process = subprocess.run(
+        [sys.executable, "-c", INTERRUPTED_START], cwd=ROOT, env=environment, capture_output=True, timeout=120
+    )
+    assert process.returncode == 3  # the interrupt reached the caller
+    assert wait_until_gone(tag) == []
+    assert b"Traceback" not in process.stderr, process.stderr.decode()  # once the worker has gone: its output too
