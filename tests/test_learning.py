@@ -29,14 +29,14 @@ SB3_TAGS = {
 @pytest.mark.parametrize(
     "overrides,budget,loss_tags",
     [
-        # seed 8 solves at 25 episodes and seed 4 at 10 on a 2-core AMD EPYC (seed 0: 145 and 120, at
-        # about 18 and 26 times the training time); the budgets leave room for another machine's rounding
-        (["experiment=nfq_cartpole", "seed=8"], 60, {"train/q_loss"}),
-        # the L-BFGS fit: seed 13 solves at 30 (seed 8: not within 300)
-        (["experiment=nfq_cartpole", "algo.optimizer=lbfgs", "algo.max_epochs=10", "seed=13"], 60, {"train/q_loss"}),
+        # on a 2-core AMD EPYC: the preset's L-BFGS fits solve seed 28 at 30 episodes (seed 0: 70), its
+        # Rprop fits seed 8 at 25 (seed 0: 145), and NFQCA seed 4 at 10 (seed 0: 120, at about 26 times
+        # the training time); the budgets leave room for another machine's rounding
+        (["experiment=nfq_cartpole", "seed=28"], 60, {"train/q_loss"}),
+        (["experiment=nfq_cartpole", "algo.optimizer=rprop", "algo.max_epochs=100", "seed=8"], 60, {"train/q_loss"}),
         (["algo=nfqca", "seed=4"], 150, {"train/critic_loss", "train/actor_loss"}),
     ],
-    ids=["nfq", "nfq-lbfgs", "nfqca"],
+    ids=["nfq", "nfq-rprop", "nfqca"],
 )
 def test_algorithm_balances_the_pole(run_dir, overrides, budget, loss_tags):
     result = train(run_dir, *overrides, f"trainer.max_episodes={budget}")
