@@ -18,6 +18,16 @@ def mlp(in_dim: int, hidden: list[int], out_dim: int, activation: str = "tanh") 
     return nn.Sequential(*layers)
 
 
+def forward_one(network: nn.Sequential, inputs: torch.Tensor) -> torch.Tensor:
+    """``network(inputs)`` through each layer's own ``forward`` (nested ``nn.Sequential`` walked the
+    same way), skipping ``nn.Module.__call__`` and its hooks: the same operations on the same
+    tensors, so the same numbers bit for bit, at a fraction of the cost for one small input (a
+    greedy action at every step)."""
+    for layer in network:
+        inputs = forward_one(layer, inputs) if isinstance(layer, nn.Sequential) else layer.forward(inputs)
+    return inputs
+
+
 class Standardizer(nn.Module):
     """Scales inputs to zero mean and unit variance with statistics set by :meth:`fit`, or, given
     ``scale``, divides them by those fixed scales and ignores :meth:`fit`.

@@ -30,7 +30,7 @@ from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
 from rlcore.fitting import minimise_lbfgs, minimise_rprop
-from rlcore.networks import ACTIVATIONS, Standardizer, mlp
+from rlcore.networks import ACTIVATIONS, Standardizer, forward_one, mlp
 
 OPTIMIZERS = ("rprop", "lbfgs")  # how each fit minimises the TD loss (rlcore/fitting.py)
 
@@ -87,8 +87,8 @@ class NFQ(StepLearner):
     def act(self, obs: np.ndarray, explore: bool) -> int:
         if explore and self.rng.random() < self.config.epsilon:
             return int(self.rng.integers(self.n_actions))
-        with torch.no_grad():
-            return int(self.q(torch.from_numpy(np.asarray(obs, dtype=np.float32))).argmax())  # the networks are float32
+        with torch.no_grad():  # the networks are float32
+            return int(forward_one(self.q, torch.from_numpy(np.asarray(obs, dtype=np.float32))).argmax())
 
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
         self.buffer.add(obs, action, reward, next_obs, terminated)
