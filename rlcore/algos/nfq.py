@@ -113,7 +113,7 @@ class NFQ(StepLearner):
                 loss, epochs = minimise_lbfgs(td_loss, q_network.parameters(), config.max_epochs)
             else:
                 loss, epochs = minimise_rprop(
-                    td_loss, self.q.parameters(), config.max_epochs, config.tolerance, config.patience
+                    td_loss, q_network.parameters(), config.max_epochs, config.tolerance, config.patience
                 )
         losses = {"q_loss": loss, "fit_epochs": float(epochs)}
         check_finite_weights(self.q)
