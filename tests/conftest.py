@@ -1,4 +1,4 @@
-"""Shared helpers: run ``train.py`` as a user would, in a subprocess, with a given run dir."""
+"""Shared helpers: run ``train.py`` as a user would, in a process of its own, with a given run dir."""
 
 from __future__ import annotations
 
@@ -13,6 +13,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.forkserver import ForkServer
+
 # Offscreen rendering without a display; must be set before mujoco is first imported.
 os.environ.setdefault("MUJOCO_GL", "egl")
 
@@ -25,9 +27,13 @@ def train_command(run_dir: Path, *overrides: str) -> list[str]:
     return [sys.executable, str(ROOT / "train.py"), f"hydra.run.dir={run_dir}", *FAST, *overrides]
 
 
+# Starts train.py's commands as forks of a process that has imported what they import (tests/forkserver.py).
+FORKSERVER = ForkServer()
+
+
 def train(run_dir: Path, *overrides: str, check: bool = True) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONHASHSEED": "0"}
-    result = subprocess.run(train_command(run_dir, *overrides), cwd=ROOT, capture_output=True, text=True, env=env)
+    result = FORKSERVER.run(train_command(run_dir, *overrides), ROOT, env)
     if check and result.returncode != 0:
         raise AssertionError(f"train.py failed ({result.returncode}):\n{result.stdout}\n{result.stderr}")
     return result

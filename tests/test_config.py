@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import subprocess
 import sys
 
 import pytest
@@ -15,7 +14,7 @@ from rlcore.cli import CONFIG_DIR, normalise_command_line, preflight
 from rlcore.config import ENVIRONMENTS, TrainerConfig, register_schemas, validate
 from rlcore.run import build
 
-from .conftest import ROOT
+from .conftest import FORKSERVER, ROOT
 
 register_schemas()
 
@@ -343,21 +342,14 @@ def test_the_command_line_hydra_would_refuse_is_normalised():
 def test_a_run_dir_with_non_ascii_characters_is_valid(tmp_path):
     run_dir = tmp_path / "ünï"
     command = [sys.executable, "train.py", f"hydra.run.dir={run_dir}", "algo=cmaes", "trainer.max_episodes=2"]
-    result = subprocess.run(
-        [*command, "trainer.progress=false", "trainer.rollout_workers=1"], cwd=ROOT, capture_output=True
-    )
+    result = FORKSERVER.run([*command, "trainer.progress=false", "trainer.rollout_workers=1"], ROOT)
     assert result.returncode == 0, result.stderr
     assert (run_dir / "summary.json").exists()
 
 
 def test_bad_input_exits_2_with_no_traceback_and_no_run_dir(tmp_path):
     run_dir = tmp_path / "run"
-    result = subprocess.run(
-        [sys.executable, "train.py", f"hydra.run.dir={run_dir}", "algo.gamma=-1"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
+    result = FORKSERVER.run([sys.executable, "train.py", f"hydra.run.dir={run_dir}", "algo.gamma=-1"], ROOT)
     assert result.returncode == 2
     assert result.stderr == "error: algo.gamma=-1.0 is not allowed; 0 < gamma <= 1\n"
     assert "Traceback" not in result.stdout

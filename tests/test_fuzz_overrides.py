@@ -7,7 +7,6 @@ from __future__ import annotations
 import dataclasses
 import os
 import random
-import subprocess
 import sys
 import uuid
 
@@ -17,7 +16,7 @@ from rlcore.algos import ALGORITHMS
 from rlcore.api import _override_text
 from rlcore.config import ENVIRONMENTS, TrainerConfig
 
-from .conftest import ROOT
+from .conftest import FORKSERVER, ROOT
 from .test_processes import tagged_processes, wait_until_gone
 from .test_resume import RESUME_SETTINGS
 
@@ -72,7 +71,7 @@ def test_an_override_set_runs_or_is_refused_in_one_line(case, tmp_path):
     tag = uuid.uuid4().hex
     environment = {**os.environ, "RLCORE_TEST_TAG": tag}
     command = [sys.executable, "train.py", *overrides, *TINY, f"hydra.run.dir={run_dir}"]
-    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, env=environment, timeout=120)
+    result = FORKSERVER.run(command, ROOT, environment, timeout=120)
     assert "Traceback" not in result.stderr + result.stdout, f"{overrides}:\n{result.stderr}"
     if result.returncode == 0:
         assert (run_dir / "summary.json").exists(), overrides

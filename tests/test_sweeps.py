@@ -19,7 +19,7 @@ import yaml
 from PIL import Image
 from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-from tests.conftest import ROOT
+from tests.conftest import FORKSERVER, ROOT
 
 TINY = ["trainer.max_episodes=16", "trainer.rollout_workers=1", "trainer.progress=false"]
 
@@ -27,7 +27,7 @@ TINY = ["trainer.max_episodes=16", "trainer.rollout_workers=1", "trainer.progres
 def train_multirun(sweep_dir: Path, *overrides: str) -> subprocess.CompletedProcess:
     command = [sys.executable, str(ROOT / "train.py"), *overrides, f"hydra.sweep.dir={sweep_dir}"]
     env = {**os.environ, "PYTHONHASHSEED": "0"}
-    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, env=env)
+    result = FORKSERVER.run(command, ROOT, env)
     assert result.returncode == 0, f"train.py failed ({result.returncode}):\n{result.stdout}\n{result.stderr}"
     return result
 
