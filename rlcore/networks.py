@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -18,14 +19,46 @@ def mlp(in_dim: int, hidden: list[int], out_dim: int, activation: str = "tanh") 
     return nn.Sequential(*layers)
 
 
-def forward_one(network: nn.Sequential, inputs: torch.Tensor) -> torch.Tensor:
-    """``network(inputs)`` through each layer's own ``forward`` (nested ``nn.Sequential`` walked the
-    same way), skipping ``nn.Module.__call__`` and its hooks: the same operations on the same
-    tensors, so the same numbers bit for bit, at a fraction of the cost for one small input (a
-    greedy action at every step)."""
-    for layer in network:
-        inputs = forward_one(layer, inputs) if isinstance(layer, nn.Sequential) else layer.forward(inputs)
-    return inputs
+class NumpyForward:
+    """``network``'s forward pass on one input, in numpy: for a greedy action at every step.
+
+    torch dispatches each operation at several microseconds on the 2-core machine, so one action
+    of a 4-20-20-3 network took about 60 us through torch and takes about 10 here. The layers
+    (``Standardizer``, ``nn.Linear``, tanh, ReLU and sigmoid, nested ``nn.Sequential``) are read
+    once, as numpy views of their parameters and buffers; build it again whenever the network's
+    tensors may have been replaced rather than updated in place (after a fit, a load). The
+    outputs equal torch's up to float32 rounding (numpy's matrix product and ``tanh`` round
+    differently from torch's), so an action chosen by ``argmax`` can differ only on a near tie.
+    """
+
+    def __init__(self, network: nn.Sequential):
+        self.layers = []
+        self.add(network)
+
+    def add(self, network: nn.Sequential) -> None:
+        for layer in network:
+            if isinstance(layer, nn.Sequential):
+                self.add(layer)
+            elif isinstance(layer, nn.Linear):
+                weight, bias = layer.weight.detach().numpy(), layer.bias.detach().numpy()
+                self.layers.append(lambda x, w=weight, b=bias: w @ x + b)
+            elif isinstance(layer, Standardizer):
+                mean, std = layer.mean.numpy(), layer.std.numpy()
+                self.layers.append(lambda x, m=mean, s=std: (x - m) / s)
+            elif isinstance(layer, nn.Tanh):
+                self.layers.append(np.tanh)
+            elif isinstance(layer, nn.ReLU):
+                self.layers.append(lambda x: np.maximum(x, 0))
+            elif isinstance(layer, nn.Sigmoid):
+                self.layers.append(lambda x: 0.5 * np.tanh(0.5 * x) + 0.5)  # 1 / (1 + e^-x), no overflow
+            else:
+                raise TypeError(f"NumpyForward: no numpy form for {type(layer).__name__}")
+
+    def __call__(self, inputs: np.ndarray) -> np.ndarray:
+        outputs = np.asarray(inputs, dtype=np.float32)
+        for layer in self.layers:
+            outputs = layer(outputs)
+        return outputs
 
 
 class Standardizer(nn.Module):

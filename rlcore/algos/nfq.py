@@ -30,7 +30,7 @@ from rlcore.algos.base import StepLearner, check_finite_weights
 from rlcore.buffer import TransitionBuffer
 from rlcore.errors import check_discount, check_hidden_layers, check_input_scale, require
 from rlcore.fitting import minimise_lbfgs, minimise_rprop
-from rlcore.networks import ACTIVATIONS, Standardizer, forward_one, mlp
+from rlcore.networks import ACTIVATIONS, NumpyForward, Standardizer, mlp
 
 OPTIMIZERS = ("rprop", "lbfgs")  # how each fit minimises the TD loss (rlcore/fitting.py)
 
@@ -82,13 +82,13 @@ class NFQ(StepLearner):
         self.q = nn.Sequential(
             Standardizer(obs_dim, config.input_scale), mlp(obs_dim, config.hidden, self.n_actions, config.activation)
         )
+        self.greedy_values = NumpyForward(self.q)
         self.buffer = TransitionBuffer(obs_dim, (), np.int64)
 
     def act(self, obs: np.ndarray, explore: bool) -> int:
         if explore and self.rng.random() < self.config.epsilon:
             return int(self.rng.integers(self.n_actions))
-        with torch.no_grad():  # the networks are float32
-            return int(forward_one(self.q, torch.from_numpy(np.asarray(obs, dtype=np.float32))).argmax())
+        return int(self.greedy_values(obs).argmax())
 
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
         self.buffer.add(obs, action, reward, next_obs, terminated)
@@ -117,6 +117,7 @@ class NFQ(StepLearner):
                 )
         losses = {"q_loss": loss, "fit_epochs": float(epochs)}
         check_finite_weights(self.q)
+        self.greedy_values = NumpyForward(self.q)
         return losses
 
     def state_dict(self) -> dict:
@@ -124,5 +125,6 @@ class NFQ(StepLearner):
 
     def load_state_dict(self, state: dict) -> None:
         self.q.load_state_dict(state["q"])
+        self.greedy_values = NumpyForward(self.q)
         self.buffer.load_state_dict(state["buffer"])
         self.rng.bit_generator.state = state["rng"]
