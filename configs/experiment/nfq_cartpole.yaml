@@ -5,7 +5,7 @@ defaults:
 
 algo:
   optimizer: lbfgs  # each fit 15 full-batch L-BFGS iterations, not up to 100 Rprop epochs: the same
-  max_epochs: 15    # episodes to solve at about 2.4x less wall time (docs/benchmarks.md, "The cost of a run")
+  max_epochs: 15    # episodes to solve at about 4x less wall time (docs/benchmarks.md, "The cost of a run")
 
 env:
   actions: discrete
