@@ -8,6 +8,7 @@ import platform
 import subprocess
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import torch
 
@@ -47,6 +48,9 @@ def cpu_model(cpuinfo: Path = Path("/proc/cpuinfo")) -> str:
 
 
 def provenance() -> dict:
+    """Commit, date, machine and the versions whose kernels decide the rounding: on another CPU or
+    another MuJoCo the same seed can take another path (a swing-up seed took 20, 30 and 95 episodes
+    on three machines)."""
     return {
         "commit": git_commit(),
         "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
@@ -54,6 +58,7 @@ def provenance() -> dict:
         "python": platform.python_version(),
         "torch": torch.__version__,
         "numpy": np.__version__,
+        "mujoco": mujoco.__version__,
     }
 
 

@@ -63,7 +63,7 @@ def main() -> None:
     table = (
         f"# Learning benchmark: {' '.join(args.overrides) or 'defaults'}\n\n"
         f"commit {result['commit']}, {result['date']}, {result['machine']}, "
-        f"torch {result['torch']}, {args.jobs} run(s) at a time\n\n"
+        f"torch {result['torch']}, mujoco {result['mujoco']}, {args.jobs} run(s) at a time\n\n"
         f"- solved: **{statistics['solved']}/{args.seeds}** seeds\n"
         f"- episodes to solve (solved seeds): median **{median:g}**, IQR {q25:g}-{q75:g}\n"
         f"- wall time per run: median **{wall_median:.1f} s**, IQR {wall_q25:.1f}-{wall_q75:.1f} s\n\n"
