@@ -227,6 +227,19 @@ def test_returns_to_the_archive_stand_up_from_the_nominal_start_within_150_trial
     assert summary["episodes_to_solve"] is not None, f"no greedy stand-up within 150 trials: {summary}"
 
 
+def test_the_search_stands_up_from_four_of_the_five_starts_within_250_trials(run_dir):
+    """From scratch, with the search around the swings found and the option
+    (experiment=hierarchical_standup_search): seed 17 solves the benchmark's test, 4 of the 5
+    noisy starts standing 3 s, after 235 trials."""
+    train_in_process(
+        run_dir, "experiment=hierarchical_standup_search", "trainer.max_episodes=250", "trainer.rollout_workers=1",
+        "seed=17",
+    )  # fmt: skip
+    summary = read_summary(run_dir)
+    assert summary["episodes_to_solve"] is not None, f"no stand-up from 4 of 5 starts within 250 trials: {summary}"
+    assert max(logged(run_dir, "train/candidates")) >= 1
+
+
 def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
     """The untrained learner falls within a second; within 250 trials its greedy policy gets up.
 
@@ -237,3 +250,122 @@ def test_learns_to_rise_onto_its_foot_within_250_trials(run_dir):
     evals = logged(run_dir, "eval/mean_reward")
     assert evals[0] < 20  # falls within about 50 steps
     assert max(evals) > 120
+
+
+DEMO_GRID = [[0.0, 1.6, 2.6, 3.0], [0.0, -0.5, -1.0, -1.6, -2.6]]  # the default grid and the swing's postures
+
+
+def training_trial(learner: Hierarchical, env: gym.Env, seed: int) -> list[int]:
+    """One training episode as the trainer runs it; the sub-goals chosen, in order."""
+    learner.start_episode(explore=True)
+    chosen = []
+
+    def policy(obs: np.ndarray) -> np.ndarray:
+        action = learner.act(obs, explore=True)
+        if learner.subgoal is not None and learner.steps_in_subgoal == 1:
+            chosen.append(learner.subgoal)
+        return action
+
+    run_episode(env, policy, seed, learner.observe)
+    return chosen
+
+
+def test_settling_holds_the_sitting_posture_and_learns_nothing():
+    """For its first settle_steps steps the servo alone holds settle_posture: no sub-goal, no update,
+    and the noisy starts end closer together than they began."""
+    learner = make_learner(settle_steps=40, settle_posture=[2.944, -2.0])
+    env = gym.make("rlcore/StandUp-v0")
+    q, critic = learner.q.copy(), learner.critic_weights.copy()
+    starts, settled = [], []
+    for seed in range(5):
+        obs, _ = env.reset(seed=seed)
+        starts.append(obs[1:3])
+        learner.start_episode(explore=True)
+        for _ in range(40):
+            action = learner.act(obs, explore=True)
+            next_obs, reward, terminated, _, _ = env.step(action)
+            learner.observe(obs, action, reward, next_obs, terminated)
+            obs = next_obs
+            assert learner.subgoal is None and not terminated
+        settled.append(obs[1:3])
+        learner.act(obs, explore=True)
+        assert learner.subgoal is not None  # the first sub-goal comes after the settle
+    np.testing.assert_array_equal(learner.q, q)
+    np.testing.assert_array_equal(learner.critic_weights, critic)
+    assert (np.std(settled, axis=0) < np.std(starts, axis=0) / 3).all()
+
+
+def test_a_standing_trial_becomes_a_candidate_that_is_re_tested():
+    """A trial that stands adds its sub-goals before the goal as a candidate with 1 try, 1 stand;
+    with retest_probability 1 the next training trial plays it, then holds the goal posture."""
+    demonstration = [list(target) for target in SWING] + [[0.0, 0.0]]
+    learner = make_learner(
+        subgoal_grid=DEMO_GRID, servo_damping=0.25, demonstration=demonstration, demonstration_trials=1,
+        retest_probability=1.0, mutation_probability=0.0,
+    )  # fmt: skip
+    env = gym.make("rlcore/StandUp-v0")
+    chosen = training_trial(learner, env, seed=0)
+    demonstrated = [learner.subgoal_index(posture) for posture in demonstration]
+    assert chosen[: len(demonstrated)] == demonstrated
+    assert learner.standing_steps >= 150 and not learner.fell, "the demonstrated swing should stand up"
+    prefix = tuple(chosen[: chosen.index(learner.goal)])
+    retested = training_trial(learner, env, seed=1)
+    assert learner.candidates == {prefix: [1, 1]}
+    assert learner.retest == prefix and retested[: len(prefix)] == list(prefix)
+    assert set(retested[len(prefix) :]) == {learner.goal}
+    learner.start_episode(explore=False)
+    assert learner.candidates[prefix][0] == 2  # the re-test counted
+
+
+def test_a_mutant_differs_by_one_mutation_of_each_kind():
+    learner = make_learner(candidate_length=6)
+    prefix = (8, 11, 11, 5)
+    lengths, replaced = set(), 0
+    for _ in range(400):
+        child = learner.mutant(prefix)
+        if child is None:
+            continue
+        assert child != prefix and 0 < len(child) <= 6
+        lengths.add(len(child) - len(prefix))
+        if len(child) == len(prefix):
+            replaced += 1
+            assert sum(a != b for a, b in zip(child, prefix, strict=True)) == 1
+        elif len(child) < len(prefix):
+            assert any(child == prefix[:i] + prefix[i + 1 :] for i in range(len(prefix)))
+        else:
+            assert any(prefix == child[:i] + child[i + len(child) - len(prefix) :] for i in range(len(child)))
+    assert lengths == {-1, 0, 1, 2} and replaced > 0  # deleted, replaced, inserted or repeated (capped at 6)
+
+
+def test_the_option_is_the_most_robust_candidate_and_learns_by_smdp_q_learning():
+    """A candidate tried 10 times with 9 stands becomes the option of the box its trials began in;
+    where its value is the highest there, the first decision plays its prefix; at its end
+    Q(s, o) moves towards R + gamma^k max Q(s')."""
+    learner = make_learner(retest_probability=0.5)
+    env = gym.make("rlcore/StandUp-v0")
+    obs, _ = env.reset(seed=0)
+    box = learner.boxes(obs)
+    robust, fragile = (8, 11, 11, 5), (8, 11, 4)
+    learner.candidates = {fragile: [12, 5], robust: [10, 9]}
+    learner.candidate_box = {fragile: box, robust: box}
+    learner.count_trial()
+    assert learner.option == robust and learner.option_box == box
+    assert learner.option_q > learner.q[box].max()
+    learner.start_episode(explore=True)
+    learner.act(obs, explore=True)
+    assert learner.option_trial and learner.subgoal == robust[0]
+    q_before, option_before = learner.q.copy(), learner.option_q
+    for _ in robust:
+        learner.update_option(0.2, obs, terminated=False)
+    gamma, alpha = learner.config.upper_gamma, learner.config.upper_learning_rate
+    target = sum(0.2 * gamma**k for k in range(4)) + gamma**4 * learner.q[box].max()
+    assert learner.option_q == pytest.approx(option_before + alpha * (target - option_before))
+    np.testing.assert_array_equal(learner.q, q_before)  # the choices inside the option are not learned from
+    assert not learner.option_running
+
+
+def test_settling_needs_a_posture_per_joint():
+    from rlcore.errors import BadInput
+
+    with pytest.raises(BadInput, match="settle_posture"):
+        HierarchicalConfig(settle_steps=10)

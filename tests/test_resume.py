@@ -256,10 +256,30 @@ def test_every_learner_is_covered_by_the_resume_test():
 def test_every_learner_resumes_exactly_from_its_checkpoint(name, tmp_path):
     """Half the budget, then the rest from the checkpoint, logs every metric as one whole run does
     (the checkpoint is the one a kill -9 leaves; the process-level kills are tested above)."""
+    assert_resumes_exactly([*RESUME_SETTINGS[name], *FEWER_FITS.get(name, [])], tmp_path)
+
+
+def test_the_stand_up_search_resumes_exactly(tmp_path):
+    """The hierarchical learner's candidates, their counts and its option resume: a demonstration
+    stands up in the first trials, so that the second half re-tests the swings found."""
+    demonstration = "[[3.0,0.0],[3.0,-2.6],[3.0,-2.6],[3.0,-1.6],[2.6,-1.0],[1.6,-0.5],[0.0,0.0]]"
+    assert_resumes_exactly(
+        [
+            "experiment=hierarchical_standup_search",
+            f"algo.demonstration={demonstration}",
+            "algo.demonstration_trials=4",
+            "algo.subgoal_grid=[[0.0,1.6,2.6,3.0],[0.0,-0.5,-1.0,-1.6,-2.6]]",
+            "algo.option_tries=2",
+        ],
+        tmp_path,
+    )
+
+
+def assert_resumes_exactly(overrides: list[str], tmp_path: Path) -> None:
     from rlcore.run import run
 
     def config(episodes: int):
-        settings = [*RESUME_SETTINGS[name], *FEWER_FITS.get(name, []), f"trainer.max_episodes={episodes}"]
+        settings = [*overrides, f"trainer.max_episodes={episodes}"]
         # every evaluation runs all its episodes, as the one that ends the first half's budget does
         # (with eval_stop_at_failure the whole run's evaluation there would end at a failure)
         settings += ["trainer.eval_every=1", "trainer.eval_stop_at_failure=false"]

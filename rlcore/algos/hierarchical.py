@@ -40,6 +40,29 @@ Seed 002 p.63-66. The task is split in two levels:
   chooses sub-goals uniformly at random (the goal posture still held where reached). Q-learning
   learns from these trials as from any other.
 
+  Optionally it searches around the swings it finds and keeps the most robust one as an option
+  (``retest_probability`` > 0). A training trial *stands* when the env's reward Y / L is at least
+  ``success_height`` for its last ``success_steps`` steps. Its prefix, the sub-goals it chose
+  before the first goal choice, becomes a candidate with counts of tries and stands. Once a
+  candidate has stood, a fraction ``retest_probability`` of the training trials re-test one: a
+  parent among the candidates that have stood is drawn by Thompson sampling (Beta(1 + stands,
+  1 + failures)), and with probability ``mutation_probability`` a mutant of it is played instead
+  (one mutation, its kind drawn uniformly: a sub-goal repeated 1-4 more times, deleted, replaced,
+  or one inserted), which becomes a candidate; the trial plays the prefix and then holds the goal
+  posture. After every training trial the candidate with the highest posterior mean among those
+  tried at least ``option_tries`` times with a rate of at least ``option_rate`` becomes the
+  *option*: one more choice at the first decision in the box where its trials began, its prefix
+  played open loop, then the goal posture held. Its value is learned by SMDP Q-learning (Sutton,
+  Precup & Singh 1999) over its k sub-goals,
+  Q(s, o) <- Q(s, o) + alpha * [ R + gamma_upper^k * max_g Q(s', g) - Q(s, o) ], R the
+  discounted upper rewards inside it, and the primitive choices do not learn from the sub-goals
+  inside it. A new option starts just above the best primitive choice's value, so that it is
+  tried at once; the trials that take it count as its tries.
+
+  Optionally every episode starts by settling: for its first ``settle_steps`` steps the servo
+  alone (no learned term, no noise) holds the joints at ``settle_posture``, which draws the noisy
+  starts together; neither level learns from those steps.
+
 * **Lower level** -- one continuous actor-critic per sub-goal g on Gaussian RBF features phi(s)
   of the full state (:mod:`rlcore.features`), rewarded at every step by how well the posture q
   achieves it, r_g = exp(-|q - g|^2 / (2 * subgoal_tolerance^2) - theta_m^2 / (2 * balance_tolerance^2))
@@ -60,7 +83,8 @@ Seed 002 p.63-66. The task is split in two levels:
 The trainer announces every episode (``start_episode``), so that the first sub-goal is chosen at
 the first step. ``update()`` reports ``q_loss`` (upper) and ``td_error`` (lower), mean squared
 errors since the previous update, ``subgoals_reached`` (fraction of sub-goals reached) and,
-with returns, ``archive_cells``.
+with returns, ``archive_cells``; with the search, ``candidates`` and ``option_stand_rate`` (the
+option's stands over its tries; 0 before there is one).
 """
 
 from __future__ import annotations
@@ -104,6 +128,15 @@ class HierarchicalConfig:
     demonstration: list[list[float]] = field(default_factory=list)
     demonstration_trials: int = 0
     return_probability: float = 0.0
+    retest_probability: float = 0.0
+    mutation_probability: float = 0.5
+    candidate_length: int = 11
+    option_tries: int = 10
+    option_rate: float = 0.8
+    success_height: float = 0.9
+    success_steps: int = 150
+    settle_steps: int = 0
+    settle_posture: list[float] = field(default_factory=list)
     # lower level: one actor-critic per sub-goal on a Gaussian RBF grid (rlcore/features.py)
     centres: list[int] = field(default_factory=lambda: [3, 3, 3, 1, 1, 1, 3])
     rbf_low: list[float] = field(default_factory=lambda: [-1.0, 0.0, -2.6, -5.0, -10.0, -10.0, -1.2])
@@ -161,6 +194,18 @@ class HierarchicalConfig:
             "0 <= return_probability <= 1 (0: no returns to the archive)",
         )
         require(self.replay_sweeps >= 0, "replay_sweeps", self.replay_sweeps, "replay_sweeps >= 0")
+        for key in ("retest_probability", "mutation_probability"):
+            require(0 <= getattr(self, key) <= 1, key, getattr(self, key), f"0 <= {key} <= 1")
+        for key in ("candidate_length", "option_tries", "success_steps"):
+            require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
+        require(0 < self.option_rate <= 1, "option_rate", self.option_rate, "0 < option_rate <= 1")
+        require(self.settle_steps >= 0, "settle_steps", self.settle_steps, "settle_steps >= 0 (0: no settling)")
+        require(
+            self.settle_steps == 0 or len(self.settle_posture) == len(self.joints),
+            "settle_posture",
+            list(self.settle_posture),
+            f"one angle per joint ({len(self.joints)}), held while settling",
+        )
         require(
             all(self.on_grid(posture) for posture in self.demonstration),
             "demonstration",
@@ -251,6 +296,12 @@ class Hierarchical(StepLearner):
         self.transitions: list[tuple[int, int, float, int, bool]] = []  # this episode's (s, g, R, s', fall)
         # Go-Explore's archive: (box, height bin) -> the sub-goals that reached it, their return, times picked
         self.archive: dict[tuple[int, int], dict] = {}
+        # the search around the swings found: prefix -> [tries, stands], and the box its trials began in
+        self.candidates: dict[tuple[int, ...], list[int]] = {}
+        self.candidate_box: dict[tuple[int, ...], int] = {}
+        self.option: tuple[int, ...] | None = None  # the candidate kept as one more choice of option_box
+        self.option_box, self.option_q = 0, 0.0
+        self.training_trial = False
         self.start_episode(explore=False)
 
     def subgoal_index(self, posture: list[float]) -> int:
@@ -262,6 +313,8 @@ class Hierarchical(StepLearner):
         """A new episode: replay the last one's sub-goals backwards; the first ``act`` chooses a sub-goal.
 
         A training episode among the first ``demonstration_trials`` follows the demonstration."""
+        if self.training_trial and self.config.retest_probability > 0:
+            self.count_trial()
         for _ in range(self.config.replay_sweeps if self.transitions else 0):
             for transition in reversed(self.transitions):
                 self.q_update(*transition)
@@ -277,6 +330,78 @@ class Hierarchical(StepLearner):
         elif explore and self.archive and self.rng.random() < self.config.return_probability:
             self.plan, self.explore_at_random = self.return_to_a_cell(), True
         self.plan_step = 0
+        self.training_trial, self.settle_left, self.first_box = explore, self.config.settle_steps, None
+        self.standing_steps, self.fell, self.hold_goal = 0, False, False
+        self.retest, self.option_trial, self.option_running = None, False, False
+        if explore and self.config.retest_probability > 0:
+            self.choose_retest()
+
+    # -- the search around the swings found, and the option ----------------------------------------
+    def choose_retest(self) -> None:
+        """With retest_probability, play a candidate that has stood, or a mutant of it."""
+        parents = [prefix for prefix, (_, stands) in self.candidates.items() if stands > 0]
+        if not parents or self.rng.random() >= self.config.retest_probability:
+            return
+        counts = np.array([self.candidates[prefix] for prefix in parents], dtype=np.float64)
+        draws = self.rng.beta(1 + counts[:, 1], 1 + counts[:, 0] - counts[:, 1])
+        prefix = parents[int(draws.argmax())]
+        if self.rng.random() < self.config.mutation_probability:
+            child = self.mutant(prefix)
+            if child is not None:
+                prefix = child
+                self.candidates.setdefault(prefix, [0, 0])
+        self.retest = prefix
+        self.plan, self.plan_step, self.explore_at_random, self.hold_goal = list(prefix), 0, False, True
+
+    def mutant(self, prefix: tuple[int, ...]) -> tuple[int, ...] | None:
+        """One mutation of the kind drawn uniformly; None if it gives nothing new of a valid length."""
+        kind, n = int(self.rng.integers(4)), len(self.subgoals)
+        if kind == 0:  # a sub-goal repeated 1-4 more times: held longer
+            i = int(self.rng.integers(len(prefix)))
+            child = prefix[:i] + (prefix[i],) * int(self.rng.integers(1, 5)) + prefix[i:]
+        elif kind == 1:  # deleted
+            i = int(self.rng.integers(len(prefix)))
+            child = prefix[:i] + prefix[i + 1 :]
+        elif kind == 2:  # replaced
+            i = int(self.rng.integers(len(prefix)))
+            child = prefix[:i] + (int(self.rng.integers(n)),) + prefix[i + 1 :]
+        else:  # one inserted
+            i = int(self.rng.integers(len(prefix) + 1))
+            child = prefix[:i] + (int(self.rng.integers(n)),) + prefix[i:]
+        return child if 0 < len(child) <= self.config.candidate_length and child != prefix else None
+
+    def count_trial(self) -> None:
+        """Count the last training trial for its candidate, then choose the option."""
+        config = self.config
+        stood = not self.fell and self.standing_steps >= config.success_steps
+        if self.retest is not None:
+            self.candidate_box[self.retest] = self.first_box
+            tried = self.retest
+        elif self.option_trial:
+            tried = self.option
+        elif stood:
+            goal_at = self.trial_subgoals.index(self.goal) if self.goal in self.trial_subgoals else None
+            tried = tuple(int(g) for g in self.trial_subgoals[:goal_at])
+            if not 0 < len(tried) <= config.candidate_length:
+                tried = None
+            else:
+                self.candidate_box.setdefault(tried, self.first_box)
+        else:
+            tried = None
+        if tried is not None:
+            entry = self.candidates.setdefault(tried, [0, 0])
+            entry[0] += 1
+            entry[1] += stood
+        eligible = [
+            (prefix, tries, stands)
+            for prefix, (tries, stands) in self.candidates.items()
+            if tries >= config.option_tries and stands >= config.option_rate * tries
+        ]
+        if eligible:
+            best = max(eligible, key=lambda entry: (1 + entry[2]) / (2 + entry[1]))[0]
+            if best != self.option:
+                self.option, self.option_box = best, self.candidate_box[best]
+                self.option_q = float(self.q[self.option_box].max()) + 1e-6
 
     def return_to_a_cell(self) -> list[int]:
         """The sub-goals to a cell of the archive, picked with weight 1 / sqrt(1 + times picked)."""
@@ -303,6 +428,12 @@ class Hierarchical(StepLearner):
     def choose_subgoal(self, obs: np.ndarray, explore: bool) -> None:
         box = self.boxes(obs)
         q = self.q[box]
+        if self.first_box is None:  # the episode's first decision: the option, where it is the best choice
+            self.first_box = box
+            if self.option is not None and box == self.option_box and self.option_q >= q.max():
+                self.plan, self.plan_step, self.explore_at_random, self.hold_goal = list(self.option), 0, False, True
+                self.option_running, self.option_trial = True, explore
+                self.option_return, self.option_subgoals = 0.0, 0
         if explore and self.config.return_probability > 0 and self.height is not None:
             self.archive_cell(box)
         if self.reached(obs, self.goal):
@@ -310,6 +441,8 @@ class Hierarchical(StepLearner):
         elif self.plan_step < len(self.plan):
             self.subgoal = self.plan[self.plan_step]
             self.plan_step += 1
+        elif self.hold_goal:
+            self.subgoal = self.goal
         elif self.explore_at_random or (explore and self.rng.random() < self.config.epsilon):
             self.subgoal = int(self.rng.integers(len(q)))
         elif explore:
@@ -340,9 +473,23 @@ class Hierarchical(StepLearner):
 
     def update_upper(self, next_obs: np.ndarray, height: float, terminated: bool) -> None:
         reward = 0.0 if terminated else self.upper_reward(next_obs, height)
+        if self.option_running:
+            self.update_option(reward, next_obs, terminated)
+            return
         transition = (self.subgoal_box, self.subgoal, reward, self.boxes(next_obs), terminated)
         self.q_update(*transition)
         self.transitions.append(transition)
+
+    def update_option(self, reward: float, next_obs: np.ndarray, terminated: bool) -> None:
+        """Accumulate the option's discounted reward; at its end, its SMDP Q-learning update."""
+        config = self.config
+        self.option_return += config.upper_gamma**self.option_subgoals * reward
+        self.option_subgoals += 1
+        if terminated or self.option_subgoals == len(self.option):
+            next_value = 0.0 if terminated else self.q[self.boxes(next_obs)].max()
+            target = self.option_return + config.upper_gamma**self.option_subgoals * next_value
+            self.option_q += config.upper_learning_rate * (target - self.option_q)
+            self.option_running = False
 
     # -- the lower level: how to reach it ---------------------------------------------------------
     def servo_reference(self) -> np.ndarray:
@@ -363,6 +510,11 @@ class Hierarchical(StepLearner):
     # -- the protocol ------------------------------------------------------------------------------
     def act(self, obs: np.ndarray, explore: bool) -> np.ndarray:
         obs = np.asarray(obs, dtype=np.float64)
+        if self.settle_left > 0:  # settling: the servo alone holds settle_posture
+            self.settle_left -= 1
+            config = self.config
+            servo = config.servo_gain * (np.asarray(config.settle_posture) - obs[self.joints])
+            return np.clip(servo - config.servo_damping * obs[self.joint_velocities], -1.0, 1.0).astype(np.float32)
         if self.subgoal is None or self.steps_in_subgoal >= self.config.subgoal_steps:
             self.choose_subgoal(obs, explore)
         self.steps_in_subgoal += 1
@@ -372,6 +524,10 @@ class Hierarchical(StepLearner):
         return action.astype(np.float32)
 
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
+        self.fell = self.fell or bool(terminated)
+        if self.subgoal is None:  # settling: nothing to learn
+            return
+        self.standing_steps = self.standing_steps + 1 if reward >= self.config.success_height else 0
         config, g = self.config, self.subgoal
         obs, next_obs = np.asarray(obs, dtype=np.float64), np.asarray(next_obs, dtype=np.float64)
         features = self.rbf(obs)
@@ -396,6 +552,10 @@ class Hierarchical(StepLearner):
         }
         if self.config.return_probability > 0:
             losses["archive_cells"] = float(len(self.archive))
+        if self.config.retest_probability > 0:
+            losses["candidates"] = float(len(self.candidates))
+            tries, stands = self.candidates[self.option] if self.option else (0, 0)
+            losses["option_stand_rate"] = stands / tries if tries else 0.0
         self._statistics = {key: 0 for key in stats}
         return losses
 
@@ -409,6 +569,14 @@ class Hierarchical(StepLearner):
             "demonstrated_trials": self.demonstrated_trials,
             "archive": {cell: dict(entry) for cell, entry in self.archive.items()},
             "statistics": dict(self._statistics),  # the replays at evaluation episodes add to them
+            "search": {
+                "candidates": {prefix: list(entry) for prefix, entry in self.candidates.items()},
+                "candidate_box": dict(self.candidate_box),
+                "option": (self.option, self.option_box, self.option_q),
+                "trial": (self.training_trial, self.first_box, self.standing_steps, self.fell, self.retest),
+                "option_trial": self.option_trial,
+                "trial_subgoals": list(self.trial_subgoals),
+            },
         }
 
     def load_state_dict(self, state: dict) -> None:
@@ -420,3 +588,10 @@ class Hierarchical(StepLearner):
         self.demonstrated_trials = state.get("demonstrated_trials", 0)  # absent: written before demonstrations
         self.archive = {cell: dict(entry) for cell, entry in state.get("archive", {}).items()}
         self._statistics = dict(state.get("statistics", self._statistics))
+        search = state.get("search")  # absent: written before the search
+        if search:
+            self.candidates = {prefix: list(entry) for prefix, entry in search["candidates"].items()}
+            self.candidate_box = dict(search["candidate_box"])
+            self.option, self.option_box, self.option_q = search["option"]
+            self.training_trial, self.first_box, self.standing_steps, self.fell, self.retest = search["trial"]
+            self.option_trial, self.trial_subgoals = search["option_trial"], list(search["trial_subgoals"])

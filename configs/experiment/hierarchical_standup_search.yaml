@@ -1,0 +1,14 @@
+# @package _global_
+# The hierarchical learner from scratch, searching around the swings it finds and keeping the most
+# robust as an option (docs/standup.md): python train.py experiment=hierarchical_standup_search
+defaults:
+  - hierarchical_standup
+
+algo:
+  return_probability: 0.5  # Go-Explore's returns in half the trials
+  retest_probability: 0.5  # once a trial has stood, half the trials re-test a swing found or a mutant of it
+  settle_steps: 10  # the servo holds the sitting posture (the env's nominal start) for 10 steps first
+  settle_posture: [2.944, -2.0]
+
+trainer:
+  max_episodes: 750  # Morimoto & Doya's figure
