@@ -19,6 +19,7 @@ PAPERS = {
     "experiment=power_ball_in_cup_noisy": "Kober & Peters 2011: about 75 rollouts on the real robot",
     "experiment=lspi_bicycle": "Lagoudakis & Parr 2003: about 95% of rides reach the goal, about 70000 balancing steps",
     "experiment=hierarchical_standup": "Morimoto & Doya 2001: about 750 trials in simulation",
+    "experiment=hierarchical_standup_search": "Morimoto & Doya 2001: about 750 trials in simulation",
 }
 
 
