@@ -497,9 +497,13 @@ class Hierarchical(StepLearner):
         progress = min(1.0, self.steps_in_subgoal / self.config.servo_ramp_steps)
         return self.subgoal_start + progress * (self.subgoals[self.subgoal] - self.subgoal_start)
 
+    def servo(self, obs: np.ndarray, reference: np.ndarray) -> np.ndarray:
+        """The servo's torques towards the joint reference, before the clip to the limits."""
+        config = self.config
+        return config.servo_gain * (reference - obs[self.joints]) - config.servo_damping * obs[self.joint_velocities]
+
     def mean_action(self, obs: np.ndarray, features: np.ndarray) -> np.ndarray:
-        config, reference = self.config, self.servo_reference()
-        servo = config.servo_gain * (reference - obs[self.joints]) - config.servo_damping * obs[self.joint_velocities]
+        servo = self.servo(obs, self.servo_reference())
         return np.clip(servo + features @ self.actor_weights[self.subgoal], -1.0, 1.0)
 
     def achievement(self, obs: np.ndarray) -> float:
@@ -512,9 +516,8 @@ class Hierarchical(StepLearner):
         obs = np.asarray(obs, dtype=np.float64)
         if self.settle_left > 0:  # settling: the servo alone holds settle_posture
             self.settle_left -= 1
-            config = self.config
-            servo = config.servo_gain * (np.asarray(config.settle_posture) - obs[self.joints])
-            return np.clip(servo - config.servo_damping * obs[self.joint_velocities], -1.0, 1.0).astype(np.float32)
+            servo = self.servo(obs, np.asarray(self.config.settle_posture))
+            return np.clip(servo, -1.0, 1.0).astype(np.float32)
         if self.subgoal is None or self.steps_in_subgoal >= self.config.subgoal_steps:
             self.choose_subgoal(obs, explore)
         self.steps_in_subgoal += 1
