@@ -230,7 +230,7 @@ def test_returns_to_the_archive_stand_up_from_the_nominal_start_within_150_trial
 def test_the_search_stands_up_from_four_of_the_five_starts_within_250_trials(run_dir):
     """From scratch, with the search around the swings found and the option
     (experiment=hierarchical_standup_search): seed 17 solves the benchmark's test, 4 of the 5
-    noisy starts standing 3 s, after 235 trials."""
+    noisy starts standing 3 s, after 220 trials."""
     train_in_process(
         run_dir, "experiment=hierarchical_standup_search", "trainer.max_episodes=250", "trainer.rollout_workers=1",
         "seed=17",
@@ -296,8 +296,8 @@ def test_settling_holds_the_sitting_posture_and_learns_nothing():
 
 
 def test_a_standing_trial_becomes_a_candidate_that_is_re_tested():
-    """A trial that stands adds its sub-goals before the goal as a candidate with 1 try, 1 stand;
-    with retest_probability 1 the next training trial plays it, then holds the goal posture."""
+    """A trial that stands adds its sub-goals before the goal as a candidate with 1 try, 1 stand,
+    score 1; with retest_probability 1 the next training trial plays it, then holds the goal posture."""
     demonstration = [list(target) for target in SWING] + [[0.0, 0.0]]
     learner = make_learner(
         subgoal_grid=DEMO_GRID, servo_damping=0.25, demonstration=demonstration, demonstration_trials=1,
@@ -310,11 +310,47 @@ def test_a_standing_trial_becomes_a_candidate_that_is_re_tested():
     assert learner.standing_steps >= 150 and not learner.fell, "the demonstrated swing should stand up"
     prefix = tuple(chosen[: chosen.index(learner.goal)])
     retested = training_trial(learner, env, seed=1)
-    assert learner.candidates == {prefix: [1, 1]}
+    assert learner.candidates == {prefix: [1, 1, 1.0]}
     assert learner.retest == prefix and retested[: len(prefix)] == list(prefix)
     assert set(retested[len(prefix) :]) == {learner.goal}
     learner.start_episode(explore=False)
     assert learner.candidates[prefix][0] == 2  # the re-test counted
+
+
+def finish_trial(learner: Hierarchical, subgoals: list[int], longest_stand: int, stood: bool = False) -> None:
+    """End a training trial that chose ``subgoals`` and stood ``longest_stand`` steps in a row, and
+    start the next one (which counts the trial)."""
+    learner.training_trial, learner.first_box = True, 0
+    learner.trial_subgoals, learner.longest_stand = list(subgoals), longest_stand
+    learner.standing_steps, learner.fell = (150, False) if stood else (0, True)
+    learner.start_episode(explore=True)
+
+
+def test_a_near_miss_becomes_a_parent_scored_by_its_longest_stand():
+    """A trial that fell after standing 90 steps in a row (candidate_steps 60) adds its prefix with
+    score 90 / 150 and is re-tested; one that stood 59 adds nothing; a re-test adds to the score."""
+    learner = make_learner(retest_probability=1.0, mutation_probability=0.0, candidate_steps=60)
+    goal = learner.goal
+    finish_trial(learner, [8, 11, 5, goal], longest_stand=59)
+    assert learner.candidates == {} and learner.retest is None
+    finish_trial(learner, [8, 11, 5, goal, goal], longest_stand=90)
+    assert learner.candidates == {(8, 11, 5): [1, 0, pytest.approx(0.6)]}
+    assert learner.retest == (8, 11, 5) and learner.plan == [8, 11, 5]
+    finish_trial(learner, [8, 11, 5, goal], longest_stand=150, stood=True)
+    assert learner.candidates[(8, 11, 5)] == [2, 1, pytest.approx(1.6)]
+
+
+def test_thompson_sampling_prefers_the_parent_with_the_higher_score():
+    """Of two parents tried 20 times each, the one scoring 18 is drawn far more often than the one
+    scoring 6; a candidate below candidate_steps / success_steps is never drawn."""
+    learner = make_learner(retest_probability=1.0, mutation_probability=0.0, candidate_steps=60)
+    strong, weak, below = (8, 11, 5), (8, 4), (3,)
+    learner.candidates = {strong: [20, 15, 18.0], weak: [20, 2, 6.0], below: [1, 0, 0.3]}
+    drawn = []
+    for _ in range(200):
+        learner.choose_retest()
+        drawn.append(learner.retest)
+    assert drawn.count(strong) > 190 and below not in drawn
 
 
 def test_a_mutant_differs_by_one_mutation_of_each_kind():
@@ -346,7 +382,7 @@ def test_the_option_is_the_most_robust_candidate_and_learns_by_smdp_q_learning()
     obs, _ = env.reset(seed=0)
     box = learner.boxes(obs)
     robust, fragile = (8, 11, 11, 5), (8, 11, 4)
-    learner.candidates = {fragile: [12, 5], robust: [10, 9]}
+    learner.candidates = {fragile: [12, 5, 9.0], robust: [10, 9, 9.5]}
     learner.candidate_box = {fragile: box, robust: box}
     learner.count_trial()
     assert learner.option == robust and learner.option_box == box
@@ -369,3 +405,10 @@ def test_settling_needs_a_posture_per_joint():
 
     with pytest.raises(BadInput, match="settle_posture"):
         HierarchicalConfig(settle_steps=10)
+
+
+def test_a_near_miss_must_be_shorter_than_a_stand():
+    from rlcore.errors import BadInput
+
+    with pytest.raises(BadInput, match="candidate_steps"):
+        HierarchicalConfig(candidate_steps=200)

@@ -26,14 +26,15 @@ initial_q: 1.0                 # optimistic Q(s, g)
 demonstration: []              # sub-goal postures [hip, knee] the first demonstration_trials training trials follow
 demonstration_trials: 0        # (seed 002 p.6-7, a demonstration as a bootstrap; 0: learn from scratch)
 return_probability: 0.0        # Go-Explore: a training trial first returns to a cell of its archive, then explores at random (0: never)
-# the search around the swings found (0: none): re-tests of the sub-goal prefixes of standing trials and of their mutants
-retest_probability: 0.0        # fraction of training trials that re-test a candidate, once one has stood
+# the search around the swings found (0: none): re-tests of the sub-goal prefixes of standing trials and near misses, and of their mutants
+retest_probability: 0.0        # fraction of training trials that re-test a candidate, once there is one
 mutation_probability: 0.5      # ... of which play a mutant of it (a sub-goal repeated, deleted, replaced or inserted)
 candidate_length: 11           # the most sub-goals in a candidate
 option_tries: 10               # a candidate tried this often ...
 option_rate: 0.8               # ... standing at least this fraction of them may become the option (one more upper choice)
 success_height: 0.9            # a trial stands when the reward Y / L is at least this ...
 success_steps: 150             # ... for its last this many steps (the env's success test)
+candidate_steps: 60            # a trial that fell after this many steps in a row at that height is a near miss: a candidate too
 settle_steps: 0                # steps at each episode's start in which the servo alone holds settle_posture (0: none)
 settle_posture: []             # joint angles held while settling
 # lower level: one actor-critic per sub-goal on Gaussian RBF features (rlcore/features.py)

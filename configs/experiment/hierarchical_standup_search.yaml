@@ -6,7 +6,7 @@ defaults:
 
 algo:
   return_probability: 0.5  # Go-Explore's returns in half the trials
-  retest_probability: 0.5  # once a trial has stood, half the trials re-test a swing found or a mutant of it
+  retest_probability: 0.5  # once a trial has stood or nearly, half the trials re-test a swing found or a mutant of it
   settle_steps: 10  # the servo holds the sitting posture (the env's nominal start) for 10 steps first
   settle_posture: [2.944, -2.0]
 

@@ -42,18 +42,22 @@ Seed 002 p.63-66. The task is split in two levels:
 
   Optionally it searches around the swings it finds and keeps the most robust one as an option
   (``retest_probability`` > 0). A training trial *stands* when the env's reward Y / L is at least
-  ``success_height`` for its last ``success_steps`` steps. Its prefix, the sub-goals it chose
-  before the first goal choice, becomes a candidate with counts of tries and stands. Once a
-  candidate has stood, a fraction ``retest_probability`` of the training trials re-test one: a
-  parent among the candidates that have stood is drawn by Thompson sampling (Beta(1 + stands,
-  1 + failures)), and with probability ``mutation_probability`` a mutant of it is played instead
-  (one mutation, its kind drawn uniformly: a sub-goal repeated 1-4 more times, deleted, replaced,
-  or one inserted), which becomes a candidate; the trial plays the prefix and then holds the goal
-  posture. After every training trial the candidate with the highest posterior mean among those
-  tried at least ``option_tries`` times with a rate of at least ``option_rate`` becomes the
-  *option*: one more choice at the first decision in the box where its trials began, its prefix
-  played open loop, then the goal posture held. Its value is learned by SMDP Q-learning (Sutton,
-  Precup & Singh 1999) over its k sub-goals,
+  ``success_height`` for its last ``success_steps`` steps; its *score* is 1 if it stands and
+  otherwise its longest run of steps at that height over ``success_steps`` (below 1). A trial
+  that stands, or comes near it (a run of at least ``candidate_steps`` steps), makes its prefix,
+  the sub-goals it chose before the first goal choice, a candidate with counts of tries, stands
+  and its summed score. Once a candidate's summed score reaches candidate_steps / success_steps
+  (it is a *parent*), a fraction ``retest_probability`` of the training trials re-test one: a
+  parent is drawn by Thompson sampling over the scores (Beta(1 + score, 1 + tries - score), the
+  fractional form of Agrawal & Goyal 2012's Bernoulli bandit), and with probability
+  ``mutation_probability`` a mutant of it is played instead (one mutation, its kind drawn
+  uniformly: a sub-goal repeated 1-4 more times, deleted, replaced, or one inserted), which becomes
+  a candidate; the trial plays the prefix and then holds the goal posture. After every training
+  trial the candidate with the highest posterior mean of its stands, Beta(1 + stands, 1 + tries -
+  stands), among those tried at least ``option_tries`` times with a rate of stands of at least
+  ``option_rate`` becomes the *option*: one more choice at the first decision in the box where its
+  trials began, its prefix played open loop, then the goal posture held. Its value is learned by
+  SMDP Q-learning (Sutton, Precup & Singh 1999) over its k sub-goals,
   Q(s, o) <- Q(s, o) + alpha * [ R + gamma_upper^k * max_g Q(s', g) - Q(s, o) ], R the
   discounted upper rewards inside it, and the primitive choices do not learn from the sub-goals
   inside it. A new option starts just above the best primitive choice's value, so that it is
@@ -135,6 +139,7 @@ class HierarchicalConfig:
     option_rate: float = 0.8
     success_height: float = 0.9
     success_steps: int = 150
+    candidate_steps: int = 60
     settle_steps: int = 0
     settle_posture: list[float] = field(default_factory=list)
     # lower level: one actor-critic per sub-goal on a Gaussian RBF grid (rlcore/features.py)
@@ -198,6 +203,12 @@ class HierarchicalConfig:
             require(0 <= getattr(self, key) <= 1, key, getattr(self, key), f"0 <= {key} <= 1")
         for key in ("candidate_length", "option_tries", "success_steps"):
             require(getattr(self, key) >= 1, key, getattr(self, key), f"{key} >= 1")
+        require(
+            1 <= self.candidate_steps <= self.success_steps,
+            "candidate_steps",
+            self.candidate_steps,
+            f"1 <= candidate_steps <= success_steps ({self.success_steps})",
+        )
         require(0 < self.option_rate <= 1, "option_rate", self.option_rate, "0 < option_rate <= 1")
         require(self.settle_steps >= 0, "settle_steps", self.settle_steps, "settle_steps >= 0 (0: no settling)")
         require(
@@ -296,8 +307,8 @@ class Hierarchical(StepLearner):
         self.transitions: list[tuple[int, int, float, int, bool]] = []  # this episode's (s, g, R, s', fall)
         # Go-Explore's archive: (box, height bin) -> the sub-goals that reached it, their return, times picked
         self.archive: dict[tuple[int, int], dict] = {}
-        # the search around the swings found: prefix -> [tries, stands], and the box its trials began in
-        self.candidates: dict[tuple[int, ...], list[int]] = {}
+        # the search around the swings found: prefix -> [tries, stands, score], the box its trials began in
+        self.candidates: dict[tuple[int, ...], list[float]] = {}
         self.candidate_box: dict[tuple[int, ...], int] = {}
         self.option: tuple[int, ...] | None = None  # the candidate kept as one more choice of option_box
         self.option_box, self.option_q = 0, 0.0
@@ -331,25 +342,30 @@ class Hierarchical(StepLearner):
             self.plan, self.explore_at_random = self.return_to_a_cell(), True
         self.plan_step = 0
         self.training_trial, self.settle_left, self.first_box = explore, self.config.settle_steps, None
-        self.standing_steps, self.fell, self.hold_goal = 0, False, False
+        self.standing_steps, self.longest_stand, self.fell, self.hold_goal = 0, 0, False, False
         self.retest, self.option_trial, self.option_running = None, False, False
         if explore and self.config.retest_probability > 0:
             self.choose_retest()
 
     # -- the search around the swings found, and the option ----------------------------------------
     def choose_retest(self) -> None:
-        """With retest_probability, play a candidate that has stood, or a mutant of it."""
-        parents = [prefix for prefix, (_, stands) in self.candidates.items() if stands > 0]
-        if not parents or self.rng.random() >= self.config.retest_probability:
+        """With retest_probability, play a parent drawn by Thompson sampling, or a mutant of it."""
+        config = self.config
+        parents = [
+            prefix
+            for prefix, (_, _, score) in self.candidates.items()
+            if score * config.success_steps >= config.candidate_steps
+        ]
+        if not parents or self.rng.random() >= config.retest_probability:
             return
-        counts = np.array([self.candidates[prefix] for prefix in parents], dtype=np.float64)
-        draws = self.rng.beta(1 + counts[:, 1], 1 + counts[:, 0] - counts[:, 1])
+        tries, _, scores = np.array([self.candidates[prefix] for prefix in parents], dtype=np.float64).T
+        draws = self.rng.beta(1 + scores, 1 + tries - scores)
         prefix = parents[int(draws.argmax())]
-        if self.rng.random() < self.config.mutation_probability:
+        if self.rng.random() < config.mutation_probability:
             child = self.mutant(prefix)
             if child is not None:
                 prefix = child
-                self.candidates.setdefault(prefix, [0, 0])
+                self.candidates.setdefault(prefix, [0, 0, 0.0])
         self.retest = prefix
         self.plan, self.plan_step, self.explore_at_random, self.hold_goal = list(prefix), 0, False, True
 
@@ -374,12 +390,13 @@ class Hierarchical(StepLearner):
         """Count the last training trial for its candidate, then choose the option."""
         config = self.config
         stood = not self.fell and self.standing_steps >= config.success_steps
+        score = 1.0 if stood else min(self.longest_stand / config.success_steps, 0.99)
         if self.retest is not None:
             self.candidate_box[self.retest] = self.first_box
             tried = self.retest
         elif self.option_trial:
             tried = self.option
-        elif stood:
+        elif stood or self.longest_stand >= config.candidate_steps:
             goal_at = self.trial_subgoals.index(self.goal) if self.goal in self.trial_subgoals else None
             tried = tuple(int(g) for g in self.trial_subgoals[:goal_at])
             if not 0 < len(tried) <= config.candidate_length:
@@ -389,12 +406,13 @@ class Hierarchical(StepLearner):
         else:
             tried = None
         if tried is not None:
-            entry = self.candidates.setdefault(tried, [0, 0])
+            entry = self.candidates.setdefault(tried, [0, 0, 0.0])
             entry[0] += 1
             entry[1] += stood
+            entry[2] += score
         eligible = [
             (prefix, tries, stands)
-            for prefix, (tries, stands) in self.candidates.items()
+            for prefix, (tries, stands, _) in self.candidates.items()
             if tries >= config.option_tries and stands >= config.option_rate * tries
         ]
         if eligible:
@@ -531,6 +549,7 @@ class Hierarchical(StepLearner):
         if self.subgoal is None:  # settling: nothing to learn
             return
         self.standing_steps = self.standing_steps + 1 if reward >= self.config.success_height else 0
+        self.longest_stand = max(self.longest_stand, self.standing_steps)
         config, g = self.config, self.subgoal
         obs, next_obs = np.asarray(obs, dtype=np.float64), np.asarray(next_obs, dtype=np.float64)
         features = self.rbf(obs)
@@ -557,7 +576,7 @@ class Hierarchical(StepLearner):
             losses["archive_cells"] = float(len(self.archive))
         if self.config.retest_probability > 0:
             losses["candidates"] = float(len(self.candidates))
-            tries, stands = self.candidates[self.option] if self.option else (0, 0)
+            tries, stands, _ = self.candidates[self.option] if self.option else (0, 0, 0.0)
             losses["option_stand_rate"] = stands / tries if tries else 0.0
         self._statistics = {key: 0 for key in stats}
         return losses
@@ -577,6 +596,7 @@ class Hierarchical(StepLearner):
                 "candidate_box": dict(self.candidate_box),
                 "option": (self.option, self.option_box, self.option_q),
                 "trial": (self.training_trial, self.first_box, self.standing_steps, self.fell, self.retest),
+                "longest_stand": self.longest_stand,
                 "option_trial": self.option_trial,
                 "trial_subgoals": list(self.trial_subgoals),
             },
@@ -593,8 +613,11 @@ class Hierarchical(StepLearner):
         self._statistics = dict(state.get("statistics", self._statistics))
         search = state.get("search")  # absent: written before the search
         if search:
-            self.candidates = {prefix: list(entry) for prefix, entry in search["candidates"].items()}
+            self.candidates = {  # [tries, stands] without a score: written before scores, the stands as score
+                prefix: [*entry, float(entry[1])][:3] for prefix, entry in search["candidates"].items()
+            }
             self.candidate_box = dict(search["candidate_box"])
             self.option, self.option_box, self.option_q = search["option"]
             self.training_trial, self.first_box, self.standing_steps, self.fell, self.retest = search["trial"]
+            self.longest_stand = search.get("longest_stand", self.standing_steps)  # absent: written before scores
             self.option_trial, self.trial_subgoals = search["option_trial"], list(search["trial_subgoals"])
