@@ -228,12 +228,12 @@ def test_returns_to_the_archive_stand_up_from_the_nominal_start_within_150_trial
 
 
 def test_the_search_stands_up_from_four_of_the_five_starts_within_250_trials(run_dir):
-    """From scratch, with the search around the swings found and the option
-    (experiment=hierarchical_standup_search): seed 17 solves the benchmark's test, 4 of the 5
-    noisy starts standing 3 s, after 220 trials."""
+    """From scratch on the regular grid, with the search around the swings found and the option
+    (experiment=hierarchical_standup_search): seed 10 stands in a training trial after 180 trials
+    and solves the benchmark's test, 4 of the 5 noisy starts standing 3 s, after 195."""
     train_in_process(
         run_dir, "experiment=hierarchical_standup_search", "trainer.max_episodes=250", "trainer.rollout_workers=1",
-        "seed=17",
+        "seed=10",
     )  # fmt: skip
     summary = read_summary(run_dir)
     assert summary["episodes_to_solve"] is not None, f"no stand-up from 4 of 5 starts within 250 trials: {summary}"
