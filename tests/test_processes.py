@@ -140,6 +140,7 @@ def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tm
     from rlcore.logger import RunLogger
 
     previous = signal.signal(signal.SIGTERM, interrupt)  # as rlcore-train sets it
+    previous_ctrl_c = signal.signal(signal.SIGINT, signal.default_int_handler)  # as in a terminal
     logger = RunLogger(tmp_path, resume_step=None)
     metrics = {"first": 1.0, "second": 2.0}
 
@@ -156,6 +157,7 @@ def test_an_interrupt_while_logging_takes_effect_once_the_metrics_are_written(tm
         logger.close()  # returns at once
     finally:
         signal.signal(signal.SIGTERM, previous)
+        signal.signal(signal.SIGINT, previous_ctrl_c)
     rows = (tmp_path / "metrics.csv").read_text().splitlines()
     assert rows[1:] == ["1,1,first,1.0", "1,1,second,2.0"]  # both written: the interrupt waited
 
@@ -182,10 +184,21 @@ except KeyboardInterrupt:
 """
 
 
+def ctrl_c_as_in_a_terminal() -> None:
+    """In the child: SIGINT delivered, with its default action, whatever the test worker passed on."""
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_an_interrupt_while_a_worker_starts_leaves_no_traceback_and_no_process():
     environment, tag = tagged_environment()
     process = subprocess.run(
-        [sys.executable, "-c", INTERRUPTED_START], cwd=ROOT, env=environment, capture_output=True, timeout=120
+        [sys.executable, "-c", INTERRUPTED_START],
+        cwd=ROOT,
+        env=environment,
+        capture_output=True,
+        timeout=120,
+        preexec_fn=ctrl_c_as_in_a_terminal,
     )
     assert process.returncode == 3  # the interrupt reached the caller
     assert wait_until_gone(tag) == []
