@@ -7,6 +7,7 @@ import functools
 import importlib.util
 import json
 import os
+import signal
 import subprocess
 import sys
 from pathlib import Path
@@ -21,6 +22,12 @@ os.environ.setdefault("MUJOCO_GL", "egl")
 ROOT = Path(__file__).resolve().parent.parent
 # Small, fast budgets for tests: no progress bar, a few episodes per update.
 FAST = ["trainer.progress=false"]
+
+
+def ctrl_c_as_in_a_terminal() -> None:
+    """A child's ``preexec_fn``: SIGINT with its default action, as a terminal starts a command,
+    whatever disposition the test worker passes on."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def train_command(run_dir: Path, *overrides: str) -> list[str]:

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import ROOT, read_summary, train_command
+from .conftest import ROOT, ctrl_c_as_in_a_terminal, read_summary, train_command
 
 # CMA-ES with its default two rollout processes, for longer than the test waits
 LONG_CMAES = ["algo=cmaes", "trainer.max_episodes=100000", "trainer.stop_when_solved=false"]
@@ -59,7 +59,7 @@ def start_and_wait_for_workers(run_dir: Path, tag_env: dict, tag: str) -> subpro
         env=tag_env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),  # Ctrl-C as in a terminal
+        preexec_fn=ctrl_c_as_in_a_terminal,
     )
     deadline = time.monotonic() + 60
     while len(tagged_processes(tag)) < 3 or not (run_dir / "checkpoint.pt").exists():
@@ -182,12 +182,6 @@ try:
 except KeyboardInterrupt:
     raise SystemExit(3)
 """
-
-
-def ctrl_c_as_in_a_terminal() -> None:
-    """In the child: SIGINT delivered, with its default action, whatever the test worker passed on."""
-    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def test_an_interrupt_while_a_worker_starts_leaves_no_traceback_and_no_process():

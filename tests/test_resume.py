@@ -15,7 +15,16 @@ from tensorboard.backend.event_processing.event_accumulator import EventAccumula
 
 from rlcore.cli import run_job
 
-from .conftest import ROOT, compose_train, logged, read_summary, train, train_command, train_in_process
+from .conftest import (
+    ROOT,
+    compose_train,
+    ctrl_c_as_in_a_terminal,
+    logged,
+    read_summary,
+    train,
+    train_command,
+    train_in_process,
+)
 
 # NFQ (networks, a transition buffer, Rprop state to resume) with small fits: 2 fitted-Q iterations of at
 # most 20 epochs per update; 8 updates of 5 episodes, never stopping early.
@@ -68,7 +77,7 @@ def interrupt_after(
         stderr=subprocess.PIPE,
         text=True,
         start_new_session=True,
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+        preexec_fn=ctrl_c_as_in_a_terminal,
     )
     deadline = time.time() + 120
     while iterations_in_checkpoint(run_dir) < iterations and time.time() < deadline and process.poll() is None:
