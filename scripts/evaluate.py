@@ -1,7 +1,8 @@
 """Evaluate a run's greedy policy from its checkpoint: success, return, and a video of one episode.
 
-    python scripts/evaluate.py run_dir=runs/power-ball_in_cup-catch/seed0-... [episodes=5] [video=true]
-    python scripts/evaluate.py --run-dir runs/... [--episodes 5] [--no-video]
+    python scripts/evaluate.py run_dir=runs/power-ball_in_cup-catch/seed0-... [episodes=5] [video=true] \
+        [video_episode=1]
+    python scripts/evaluate.py --run-dir runs/... [--episodes 5] [--no-video] [--video-episode 1]
 
 The run is rebuilt from its ``.hydra/config.yaml`` (as ``train.py`` built it) and its learner
 from ``checkpoint.pt`` (``rlcore.api.load_run``); the greedy policy (an episodic learner's mean
@@ -10,9 +11,9 @@ same fixed start states as the trainer's evaluations, through the trainer's epis
 Results go to ``<run_dir>/evaluation/``:
 
 * ``evaluation.json``: success rate, mean return, every episode's return, length and success
-* ``episode.gif``: the first episode, rendered offscreen (MuJoCo environments only; pillow
-  writes the GIF, so no video codec is needed); skipped with the reason printed when no
-  OpenGL backend is available
+* ``episode.gif``: one episode, the first unless ``video_episode`` names another, rendered
+  offscreen (MuJoCo environments only; pillow writes the GIF, so no video codec is needed);
+  skipped with the reason printed when no OpenGL backend is available
 * ``frames.png``: eight frames of that episode side by side
 * TensorBoard events: ``evaluate/*`` scalars, the strip of frames as an image
   (``evaluate/frames``) and the video's path as text (TensorBoard's ``add_video`` needs moviepy,
@@ -64,7 +65,9 @@ def make_env(experiment, video: bool) -> tuple[gym.Env, str | None]:
     return env, None
 
 
-def evaluate(run_dir: Path, episodes: int, video: bool) -> dict:
+def evaluate(run_dir: Path, episodes: int, video: bool, video_episode: int = 1) -> dict:
+    """Run ``episodes`` greedy episodes from the trainer's evaluation starts; render the
+    ``video_episode``-th (1-based) when ``video``."""
     experiment, learner = load_run(run_dir)
     torch.set_num_threads(experiment.trainer.torch_threads)
     policy = GreedyPolicy(learner)
@@ -76,7 +79,7 @@ def evaluate(run_dir: Path, episodes: int, video: bool) -> dict:
     for k in range(episodes):
         seed = experiment.seed + EVAL_SEED_OFFSET + k  # the trainer's evaluation start states
         policy.reset()
-        episode = run_episode(env, policy, seed, frame_every=frame_every if k == 0 else 0)
+        episode = run_episode(env, policy, seed, frame_every=frame_every if k == video_episode - 1 else 0)
         results.append(
             {"seed": seed, "return": episode.episode_return, "length": episode.length, "success": episode.success}
         )
@@ -100,6 +103,7 @@ def evaluate(run_dir: Path, episodes: int, video: bool) -> dict:
         "success_rate": float(np.mean([r["success"] for r in results])),
         "mean_return": float(np.mean([r["return"] for r in results])),
         "video": str(video_path) if video_path else None,
+        "video_episode": video_episode if video_path else None,
         "no_video_reason": no_video_reason,
         "results": results,
     }
@@ -135,18 +139,25 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run-dir", type=Path, required=True, help="a run directory with checkpoint.pt")
     parser.add_argument("--episodes", type=int, default=5, help="greedy episodes (default 5)")
-    parser.add_argument("--video", default="true", choices=["true", "false"], help="render the first episode")
+    parser.add_argument("--video", default="true", choices=["true", "false"], help="render one episode")
+    parser.add_argument("--video-episode", type=int, default=1, help="which episode to render (default 1, the first)")
     parser.add_argument("--no-video", dest="video", action="store_const", const="false")
     args = parser.parse_args(argv)
     if args.episodes < 1:
         parser.exit(2, f"error: episodes={args.episodes} is not allowed; episodes >= 1\n")
+    if not 1 <= args.video_episode <= args.episodes:
+        parser.exit(
+            2,
+            f"error: video_episode={args.video_episode} is not allowed; "
+            f"1 <= video_episode <= episodes ({args.episodes})\n",
+        )
     return args
 
 
 def main() -> None:
     args = parse_args(sys.argv[1:])
     try:
-        summary = evaluate(args.run_dir, args.episodes, args.video == "true")
+        summary = evaluate(args.run_dir, args.episodes, args.video == "true", args.video_episode)
     except BadInput as error:
         print(f"error: {error}", file=sys.stderr)
         sys.exit(2)
@@ -155,7 +166,11 @@ def main() -> None:
         f"greedy policy of {summary['algo']} on {summary['env']}: {successes}/{summary['episodes']} episodes "
         f"successful, mean return {summary['mean_return']:.3f}"
     )
-    print(f"video: {summary['video']}" if summary["video"] else f"no video: {summary['no_video_reason']}")
+    print(
+        f"video of episode {summary['video_episode']}: {summary['video']}"
+        if summary["video"]
+        else f"no video: {summary['no_video_reason']}"
+    )
     print(f"results: {args.run_dir / 'evaluation' / 'evaluation.json'}")
 
 

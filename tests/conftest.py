@@ -90,7 +90,7 @@ def evaluate(*argv: str) -> dict:
     """``python scripts/evaluate.py *argv``, in this process; returns its evaluation.json."""
     script = evaluate_script()
     args = script.parse_args(list(argv))
-    script.evaluate(args.run_dir, args.episodes, args.video == "true")
+    script.evaluate(args.run_dir, args.episodes, args.video == "true", args.video_episode)
     return json.loads((args.run_dir / "evaluation" / "evaluation.json").read_text())
 
 

@@ -176,7 +176,7 @@ def test_power_catches_the_ball_and_evaluate_replays_it(run_dir):
 
 def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
     train_in_process(run_dir, "algo=cmaes", "seed=0", "trainer.max_episodes=8", "trainer.rollout_workers=1")
-    evaluation = evaluate("--run-dir", str(run_dir), "--episodes", "5")
+    evaluation = evaluate("--run-dir", str(run_dir), "--episodes", "5", "--video-episode", "3")
     assert evaluation["episodes"] == 5 and len(evaluation["results"]) == 5
     # the trainer's last evaluation, replayed from the checkpoint: the same start states and returns
     assert evaluation["mean_return"] == pytest.approx(read_summary(run_dir)["final_eval_return"], rel=1e-5)
@@ -184,8 +184,9 @@ def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
         pytest.skip(f"no video: {evaluation['no_video_reason']}")
     from PIL import Image
 
-    with Image.open(evaluation["video"]) as gif:
-        assert gif.n_frames > 10 and gif.size == (320, 240)
+    assert evaluation["video_episode"] == 3
+    with Image.open(evaluation["video"]) as gif:  # the third episode's frames, one every other step
+        assert gif.n_frames == 1 + evaluation["results"][2]["length"] // 2 and gif.size == (320, 240)
     assert list((run_dir / "evaluation").glob("events.out.tfevents.*"))
 
 
@@ -194,6 +195,10 @@ def test_evaluate_writes_a_video_of_a_cartpole_run(run_dir):
     [
         (["run_dir={tmp}"], "error: run_dir={tmp} is not allowed; it has no .hydra/config.yaml\n"),
         (["--run-dir", "{tmp}", "--episodes", "0"], "error: episodes=0 is not allowed; episodes >= 1\n"),
+        (
+            ["run_dir={tmp}", "episodes=2", "video_episode=3"],
+            "error: video_episode=3 is not allowed; 1 <= video_episode <= episodes (2)\n",
+        ),
     ],
 )
 def test_evaluate_refuses_bad_input_in_one_line(tmp_path, capsys, monkeypatch, argv, message):
