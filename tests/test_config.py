@@ -276,6 +276,8 @@ BAD_INPUT = [
     (["experiment=hierarchical_standup_demo", "algo.demonstration_trials=-1"], "demonstration_trials >= 0"),
     (["experiment=hierarchical_standup", "algo.return_probability=1.5"], "0 <= return_probability <= 1"),
     (["experiment=hierarchical_standup_search", "algo.return_height_power=-1"], "return_height_power >= 0"),
+    (["experiment=hierarchical_standup_search", "algo.goal_bias=1.5"], "0 <= goal_bias <= 1"),
+    (["experiment=hierarchical_standup_search", "algo.hold_servo=[2.0]"], "algo.hold_servo=[2.0] is not allowed"),
     (
         ["experiment=hierarchical_standup", "algo.balance_index=9"],
         "algo.balance_index=9 is not allowed; the observation",

@@ -54,6 +54,27 @@ def test_at_the_goal_posture_the_upper_level_holds_it():
     assert learner.subgoal != learner.goal
 
 
+def test_the_hold_servo_drives_only_the_held_goal_posture():
+    """hold_servo = [gain, damping] while the reached goal posture is held; the servo's own gains
+    on the way there, and everywhere without hold_servo."""
+    near_goal = np.zeros(7)
+    near_goal[1], near_goal[2], near_goal[4], near_goal[5] = 0.1, -0.2, 1.0, -2.0  # within 0.3 rad, moving
+    sitting = np.zeros(7)
+    sitting[1], sitting[2], sitting[6] = 2.9, -2.0, -1.2
+    reference = np.zeros(2)
+    soft = make_learner(hold_servo=[2.0, 0.2])
+    soft.choose_subgoal(near_goal, explore=False)
+    assert soft.subgoal == soft.goal and soft.holding_goal
+    np.testing.assert_allclose(soft.servo(near_goal, reference), [2.0 * -0.1 - 0.2, 2.0 * 0.2 + 0.4])
+    stiff = make_learner()
+    stiff.choose_subgoal(near_goal, explore=False)
+    np.testing.assert_allclose(stiff.servo(near_goal, reference), [10.0 * -0.1 - 0.3, 10.0 * 0.2 + 0.6])
+    soft.q[:, soft.goal] = 2.0  # the goal chosen from the sitting posture: reaching it, not holding
+    soft.choose_subgoal(sitting, explore=False)
+    assert soft.subgoal == soft.goal and not soft.holding_goal
+    np.testing.assert_allclose(soft.servo(sitting, reference), [10.0 * -2.9, 10.0 * 2.0])
+
+
 def test_the_servo_reference_ramps_to_the_subgoal():
     learner = make_learner(servo_ramp_steps=4)
     start = np.zeros(7)
@@ -170,6 +191,31 @@ def test_returns_prefer_the_higher_cells_with_a_height_power():
 
     assert 70 <= picks_of_the_higher_cell(0.0) <= 130
     assert picks_of_the_higher_cell(6.0) >= 195
+
+
+def test_the_goal_bias_draws_the_goal_posture_after_a_return_only():
+    """After a return, goal_bias is the chance that a random sub-goal is the goal posture (1 of 15
+    drawn uniformly, at 0); the learner's own choices and a return's planned sub-goals keep theirs."""
+    env = gym.make("rlcore/StandUp-v0")
+    obs, _ = env.reset(seed=0)
+
+    def goal_choices(goal_bias: float, explore_at_random: bool, plan: list[int]) -> int:
+        learner = make_learner(goal_bias=goal_bias)
+        goals = 0
+        for _ in range(300):
+            learner.start_episode(explore=True)
+            learner.plan, learner.explore_at_random = list(plan), explore_at_random
+            for _ in range(len(plan) + 1):
+                learner.choose_subgoal(obs, explore=True)
+            goals += learner.subgoal == learner.goal
+            assert learner.trial_subgoals[: len(plan)] == plan
+        return goals
+
+    assert goal_choices(0.0, True, [3]) <= 60  # uniform over the 12 sub-goals: about 25 of 300
+    assert 110 <= goal_choices(0.5, True, [3]) <= 190  # 0.5 + 0.5 / 12: about 162
+    assert goal_choices(1.0, True, [3, 4]) == 300
+    own = goal_choices(0.0, False, [])  # the learner's own choices: greedy, ties among the untried broken at random
+    assert own <= 60 and goal_choices(1.0, False, []) == own  # the same choices, the same draws
 
 
 def test_without_returns_the_archive_stays_empty():

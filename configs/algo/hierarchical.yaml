@@ -27,6 +27,7 @@ demonstration: []              # sub-goal postures [hip, knee] the first demonst
 demonstration_trials: 0        # (seed 002 p.6-7, a demonstration as a bootstrap; 0: learn from scratch)
 return_probability: 0.0        # Go-Explore: a training trial first returns to a cell of its archive, then explores at random (0: never)
 return_height_power: 0.0       # ... a cell picked with weight (1 + its height bin)^this / sqrt(1 + times picked) (0: the count weight alone)
+goal_bias: 0.0                 # ... then its random sub-goals are the goal posture with this probability (0: drawn uniformly)
 # the search around the swings found (0: none): re-tests of the sub-goal prefixes of standing trials and near misses, and of their mutants
 retest_probability: 0.0        # fraction of training trials that re-test a candidate, once there is one
 mutation_probability: 0.5      # ... of which play a mutant of it (a sub-goal repeated, deleted, replaced or inserted)
@@ -51,3 +52,4 @@ sigma: 0.02                    # std of the Gaussian exploration on the torques
 servo_gain: 10.0               # u = servo_gain * (q_ref - q) - servo_damping * q_dot + theta^T phi(s)
 servo_damping: 0.3
 servo_ramp_steps: 4            # the servo's reference reaches the sub-goal in this many steps (1: at once)
+hold_servo: []                 # [gain, damping] of the servo while it holds the reached goal posture ([]: servo_gain, servo_damping)

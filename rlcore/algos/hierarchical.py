@@ -38,9 +38,11 @@ Seed 002 p.63-66. The task is split in two levels:
   With probability ``return_probability`` a training trial picks a cell, with weight
   (1 + height bin)^``return_height_power`` / sqrt(1 + times picked) (Go-Explore's count weight,
   and with a power above 0 a preference for the higher cells, as Go-Explore's domain-knowledge
-  cells prefer the higher levels of a game), follows its sub-goals as it would a demonstration, and then
-  chooses sub-goals uniformly at random (the goal posture still held where reached). Q-learning
-  learns from these trials as from any other.
+  cells prefer the higher levels of a game), follows its sub-goals as it would a demonstration, and
+  then chooses sub-goals at random (the goal posture still held where reached): the goal posture
+  with probability ``goal_bias`` (the goal bias of rapidly-exploring random trees, LaValle &
+  Kuffner 2001, which steers a random search towards its goal), otherwise one drawn uniformly.
+  Q-learning learns from these trials as from any other.
 
   Optionally it searches around the swings it finds and keeps the most robust one as an option
   (``retest_probability`` > 0). A training trial *stands* when the env's reward Y / L is at least
@@ -86,7 +88,10 @@ Seed 002 p.63-66. The task is split in two levels:
   actor is a truncated sigmoid of theta^T phi; the servo here is its starting point). The servo's
   reference q_ref moves in a straight line from the posture q_0 at the sub-goal's start to g in
   ``servo_ramp_steps`` steps, q_ref = q_0 + min(1, k / servo_ramp_steps) (g - q_0) at its k-th
-  step (1 step: g at once). Greedy actions are mu_g(s).
+  step (1 step: g at once). Optionally, while the upper level holds the goal posture it has
+  reached, the servo has its own gain and damping, ``hold_servo`` = [gain, damping] (a softer
+  hold, so that the stiff servo's chatter at 50 Hz does not rock the foot;
+  docs/standup_experiments.md). Greedy actions are mu_g(s).
 
 The trainer announces every episode (``start_episode``), so that the first sub-goal is chosen at
 the first step. ``update()`` reports ``q_loss`` (upper) and ``td_error`` (lower), mean squared
@@ -137,6 +142,7 @@ class HierarchicalConfig:
     demonstration_trials: int = 0
     return_probability: float = 0.0
     return_height_power: float = 0.0
+    goal_bias: float = 0.0
     retest_probability: float = 0.0
     mutation_probability: float = 0.5
     candidate_length: int = 11
@@ -160,6 +166,7 @@ class HierarchicalConfig:
     servo_gain: float = 10.0
     servo_damping: float = 0.3
     servo_ramp_steps: int = 4
+    hold_servo: list[float] = field(default_factory=list)
 
     def __post_init__(self):
         check_grid(self.centres, self.rbf_low, self.rbf_high, self.widths)
@@ -209,6 +216,12 @@ class HierarchicalConfig:
             self.return_height_power,
             "return_height_power >= 0 (0: the count weight alone)",
         )
+        require(
+            0 <= self.goal_bias <= 1,
+            "goal_bias",
+            self.goal_bias,
+            "0 <= goal_bias <= 1 (0: the random sub-goals after a return drawn uniformly)",
+        )
         require(self.replay_sweeps >= 0, "replay_sweeps", self.replay_sweeps, "replay_sweeps >= 0")
         for key in ("retest_probability", "mutation_probability"):
             require(0 <= getattr(self, key) <= 1, key, getattr(self, key), f"0 <= {key} <= 1")
@@ -245,6 +258,12 @@ class HierarchicalConfig:
             "demonstration_trials",
             self.demonstration_trials,
             "0 without a demonstration (set algo.demonstration to the sub-goal postures to follow)",
+        )
+        require(
+            not self.hold_servo or (len(self.hold_servo) == 2 and min(self.hold_servo) >= 0),
+            "hold_servo",
+            list(self.hold_servo),
+            "[gain, damping], both >= 0, of the servo holding the reached goal posture ([]: the servo's own)",
         )
         for key in ("servo_gain", "servo_damping"):
             require(getattr(self, key) >= 0, key, getattr(self, key), f"{key} >= 0")
@@ -342,6 +361,7 @@ class Hierarchical(StepLearner):
                 self.q_update(*transition)
         self.transitions = []
         self.subgoal: int | None = None
+        self.holding_goal = False  # the upper level holds the goal posture it has reached
         self.subgoal_box, self.steps_in_subgoal = 0, 0
         self.trial_subgoals, self.trial_return, self.height = [], 0.0, None  # Go-Explore's record of this trial
         self.plan: list[int] = []  # sub-goals this trial takes first: the demonstration's or a return's
@@ -470,12 +490,13 @@ class Hierarchical(StepLearner):
                 self.option_return, self.option_subgoals = 0.0, 0
         if explore and self.config.return_probability > 0 and self.height is not None:
             self.archive_cell(box)
-        if self.reached(obs, self.goal):
+        self.holding_goal = self.reached(obs, self.goal)
+        if self.holding_goal:
             self.subgoal = self.goal
         elif self.plan_step < len(self.plan):
             self.subgoal = self.plan[self.plan_step]
             self.plan_step += 1
-        elif self.hold_goal:
+        elif self.hold_goal or (self.explore_at_random and self.goal_drawn()):
             self.subgoal = self.goal
         elif self.explore_at_random or (explore and self.rng.random() < self.config.epsilon):
             self.subgoal = int(self.rng.integers(len(q)))
@@ -487,6 +508,10 @@ class Hierarchical(StepLearner):
             self.trial_subgoals.append(self.subgoal)
         self.subgoal_box, self.steps_in_subgoal = box, 0
         self.subgoal_start = obs[self.joints].copy()
+
+    def goal_drawn(self) -> bool:
+        """A random sub-goal after a return is the goal posture with probability goal_bias (no draw at 0)."""
+        return self.config.goal_bias > 0 and self.rng.random() < self.config.goal_bias
 
     def upper_reward(self, next_obs: np.ndarray, height: float) -> float:
         """1 at the final goal, subgoal_reward * Y / L at the sub-goal, 0 elsewhere."""
@@ -534,7 +559,10 @@ class Hierarchical(StepLearner):
     def servo(self, obs: np.ndarray, reference: np.ndarray) -> np.ndarray:
         """The servo's torques towards the joint reference, before the clip to the limits."""
         config = self.config
-        return config.servo_gain * (reference - obs[self.joints]) - config.servo_damping * obs[self.joint_velocities]
+        gain, damping = config.servo_gain, config.servo_damping
+        if self.holding_goal and config.hold_servo:
+            gain, damping = config.hold_servo
+        return gain * (reference - obs[self.joints]) - damping * obs[self.joint_velocities]
 
     def mean_action(self, obs: np.ndarray, features: np.ndarray) -> np.ndarray:
         servo = self.servo(obs, self.servo_reference())
