@@ -12,6 +12,7 @@ algo:
   retest_probability: 0.5  # once a trial has stood or nearly, half the trials re-test a swing found or a mutant of it
   settle_steps: 10  # the servo holds the sitting posture (the env's nominal start) for 10 steps first
   settle_posture: [2.944, -2.0]
+  hold_servo: [2.0, 0.2]  # a soft servo while holding the reached upright posture: the stiff one chatters and rocks the foot
 
 trainer:
   max_episodes: 750  # Morimoto & Doya's figure
