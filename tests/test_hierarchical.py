@@ -194,7 +194,7 @@ def test_returns_prefer_the_higher_cells_with_a_height_power():
 
 
 def test_the_goal_bias_draws_the_goal_posture_after_a_return_only():
-    """After a return, goal_bias is the chance that a random sub-goal is the goal posture (1 of 15
+    """After a return, goal_bias is the chance that a random sub-goal is the goal posture (1 of 12
     drawn uniformly, at 0); the learner's own choices and a return's planned sub-goals keep theirs."""
     env = gym.make("rlcore/StandUp-v0")
     obs, _ = env.reset(seed=0)
