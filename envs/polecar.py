@@ -6,6 +6,11 @@ Each wheel has a motor of at most 0.125 N m, which on 0.05 m wheels gives at mos
 in all, the cart-pole's force. There is no rail: the car may leave its line, and the episode fails
 when it leaves the square arena of +-2.4 m. The agent acts at 50 Hz.
 
+The physics steps ``timestep`` seconds (implicit-fast Euler), 10 ms by default, the step of
+gymnasium's HalfCheetah and Ant, which also drive on contacts: two physics steps per action.
+A finer step (any that divides the 20 ms control period, e.g. 0.002) costs more per action and
+keeps the car closer to a converged integration; docs/bocsi_csato.md measures both.
+
 The interface is the cart-pole's (envs/cartpole.py), so that every method and preset of the
 cart-pole runs here with ``env=polecar``:
 
@@ -46,6 +51,7 @@ ANGLE_LIMIT = 12 * math.pi / 180
 ARENA_LIMIT = 2.4  # m, half the side of the square arena
 MAX_TRACTION = 10.0  # N: four wheel motors of 0.125 N m on wheels of 0.05 m
 START_SPREAD = 0.05
+CONTROL_PERIOD = 0.02  # s: the agent acts at 50 Hz
 
 
 class PoleCarEnv(MujocoEnv):
@@ -58,7 +64,7 @@ class PoleCarEnv(MujocoEnv):
         task: str = "balance",
         actions: str = "continuous",
         discrete_forces: tuple[float, ...] = (-10.0, 0.0, 10.0),
-        frame_skip: int = 10,
+        timestep: float = 0.01,
         render_mode: str | None = None,
         width: int = 640,
         height: int = 480,
@@ -67,15 +73,21 @@ class PoleCarEnv(MujocoEnv):
             raise ValueError(f"task={task!r} is not one of ['balance']")
         if actions not in ACTIONS:
             raise ValueError(f"actions={actions!r} is not one of {list(ACTIONS)}")
+        frame_skip = round(CONTROL_PERIOD / timestep) if timestep > 0 else 0
+        if frame_skip < 1 or abs(frame_skip * timestep - CONTROL_PERIOD) > 1e-9:
+            raise ValueError(
+                f"timestep={timestep!r} must divide the control period of {CONTROL_PERIOD} s (e.g. 0.01, 0.002)"
+            )
         self.task, self.actions = task, actions
-        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height)
+        self.load_model(MODEL_PATH, frame_skip, render_mode, width, height, timestep)
         model = self.model
         self._hinge_qpos = int(model.joint("hinge").qposadr[0])
         self._hinge_qvel = int(model.joint("hinge").dofadr[0])
         self._wheel_qvel = [int(model.joint(f"wheel_{w}").dofadr[0]) for w in ("fl", "fr", "bl", "br")]
         self._wheel_radius = float(model.geom("wheel_fl").size[0])
-        self._pole = int(model.body("pole").id)
-        self._car = int(model.body("car").id)
+        # views into the simulation's arrays, read at every step
+        self._pole_axis = self.data.xmat[model.body("pole").id].reshape(3, 3)[:, 2]
+        self._car_heading = self.data.xmat[model.body("car").id].reshape(3, 3)[:, 0]
         self._rest_height = self._settled_height()
 
         self.action_space, self._controls = force_actions(actions, discrete_forces, MAX_TRACTION)
@@ -85,7 +97,7 @@ class PoleCarEnv(MujocoEnv):
     def _settled_height(self) -> float:
         """The car's height once its wheels rest on the floor (1 s of settling from the model's pose)."""
         data = mujoco.MjData(self.model)
-        mujoco.mj_step(self.model, data, nstep=500)
+        mujoco.mj_step(self.model, data, nstep=round(1.0 / self.model.opt.timestep))
         return float(data.qpos[2])
 
     # -- gymnasium API -----------------------------------------------------------------------
@@ -116,10 +128,10 @@ class PoleCarEnv(MujocoEnv):
     # -- helpers -------------------------------------------------------------------------------
     def _observation(self) -> np.ndarray:
         """[x, theta, x_dot, theta_dot]: theta from the pole's axis in the car's vertical plane."""
-        pole_axis = self.data.xmat[self._pole].reshape(3, 3)[:, 2]
-        heading = self.data.xmat[self._car].reshape(3, 3)[:, 0]
-        forward = pole_axis[0] * heading[0] + pole_axis[1] * heading[1]
-        theta = math.atan2(forward, pole_axis[2])
-        pitch_rate = float(self.data.qvel[4])  # the free joint's angular velocity about the car's y axis
-        theta_dot = float(self.data.qvel[self._hinge_qvel]) + pitch_rate
-        return np.array((self.data.qpos[0], theta, self.data.qvel[0], theta_dot), dtype=np.float32)
+        axis_x, axis_y, axis_z = self._pole_axis.tolist()
+        heading_x, heading_y, _ = self._car_heading.tolist()
+        theta = math.atan2(axis_x * heading_x + axis_y * heading_y, axis_z)
+        qvel = self.data.qvel
+        pitch_rate = float(qvel[4])  # the free joint's angular velocity about the car's y axis
+        theta_dot = float(qvel[self._hinge_qvel]) + pitch_rate
+        return np.array((self.data.qpos[0], theta, qvel[0], theta_dot), dtype=np.float32)

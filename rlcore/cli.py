@@ -22,6 +22,7 @@ import signal
 import string
 import sys
 import tempfile
+from collections import defaultdict
 from pathlib import Path
 
 import hydra
@@ -341,10 +342,29 @@ def check(overrides: list[str], multirun: bool) -> DictConfig:
                 return cfg
             check_optuna_settings(cfg)
         composed: dict[tuple, DictConfig] = {}
+        seed_blocks: dict[tuple, list[tuple[int, int]]] = defaultdict(list)
         for combination in sweep_combinations(declared | swept, fixed):
             with one_line_errors(combination):
-                check_builds(validate(compose_combination(combination, composed)))
+                experiment = validate(compose_combination(combination, composed))
+                check_builds(experiment)
+            others = tuple(item for item in combination if not item.startswith("seed="))
+            seed_blocks[others].append((experiment.seed, experiment.seeds_per_job))
+        check_disjoint_seeds(seed_blocks)
     return cfg
+
+
+def check_disjoint_seeds(seed_blocks: dict[tuple, list[tuple[int, int]]]) -> None:
+    """Refuse a sweep whose jobs of ``seeds_per_job`` seeds each would run a seed twice (e.g.
+    ``seed=range(1000,1010)`` with ``seeds_per_job=10``): its results would count that seed twice."""
+    for blocks in seed_blocks.values():
+        blocks.sort()
+        for (seed, per_job), (next_seed, _) in zip(blocks, blocks[1:], strict=False):
+            if next_seed < seed + per_job:
+                raise BadInput(
+                    f"seed={next_seed} is not allowed in this sweep: with seeds_per_job={per_job} "
+                    f"the job of seed={seed} runs seeds {seed}-{seed + per_job - 1} already; "
+                    f"step the swept seeds by seeds_per_job, e.g. seed=range({seed},{seed + 4 * per_job},{per_job})"
+                )
 
 
 def check_builds(experiment: Experiment) -> None:

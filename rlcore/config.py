@@ -171,13 +171,22 @@ class PoleCarConfig:
     actions: str = "continuous"
     discrete_forces: list[float] = field(default_factory=lambda: [-10.0, 0.0, 10.0])
     max_episode_steps: int = 1000
+    timestep: float = 0.01
 
     def __post_init__(self):
         require(self.task == "balance", "task", self.task, "the pole-balancing car has one task: balance")
         check_force_actions(self)
+        steps_per_action = round(0.02 / self.timestep) if self.timestep > 0 else 0
+        divides = steps_per_action >= 1 and abs(steps_per_action * self.timestep - 0.02) < 1e-9
+        require(
+            divides,
+            "timestep",
+            self.timestep,
+            "a physics step in s that divides the 0.02 s control period (e.g. 0.01, 0.002)",
+        )
 
     def make_kwargs(self, training: bool = False) -> dict[str, Any]:
-        return force_action_kwargs(self)
+        return {**force_action_kwargs(self), "timestep": self.timestep}
 
 
 @dataclass

@@ -111,6 +111,7 @@ BAD_INPUT = [
     (["algo.gamma=abc"], "algo.gamma='abc' is not allowed; expected a value of type float"),
     (["trainer.max_episodes=1.5"], "trainer.max_episodes=1.5 is not allowed; expected a value of type integer"),
     (["algo.gamma=1.5"], "algo.gamma=1.5 is not allowed; 0 < gamma <= 1"),
+    (["env=polecar", "env.timestep=0.003"], "env.timestep=0.003 is not allowed; a physics step in s that divides"),
     (["algo.gamma=0"], "algo.gamma=0.0 is not allowed; 0 < gamma <= 1"),
     (["algo.critic_epochs=0"], "algo.critic_epochs=0 is not allowed; critic_epochs >= 1"),
     (["algo.exploration_noise=-0.1"], "algo.exploration_noise=-0.1 is not allowed"),
@@ -142,6 +143,11 @@ BAD_INPUT = [
     (["hydra/launcher=ray"], "hydra/launcher=ray is not available; choose one of: basic, joblib, slurm,"),
     (["-m", "hydra/sweeper=ax"], "hydra/sweeper=ax is not available; choose one of: basic, optuna"),
     (["experiment=bocsi_csato", "hydra.sweeper.params.bocsi_csato=ql,xx"], "is a sweep"),
+    (  # jobs of 10 seeds each that would run seeds 1001-1009 twice
+        ["-m", "experiment=bocsi_csato", "bocsi_csato=ql", "env=polecar", "seed=1000,1001"],
+        "seed=1001 is not allowed in this sweep: with seeds_per_job=10 the job of seed=1000 runs seeds 1000-1009 "
+        "already; step the swept seeds by seeds_per_job, e.g. seed=range(1000,1040,10)",
+    ),
     (["-m", "experiment=bocsi_csato", "hydra.sweeper.params.bocsi_csato=ql,xx"], "bocsi_csato=xx is not available"),
     (["seeds_per_job=0"], "seeds_per_job=0 is not allowed; seeds_per_job >= 1"),
     # the edges: seeds numpy cannot take, empty sweeps, group overrides that are no names, keys set

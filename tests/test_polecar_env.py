@@ -22,8 +22,11 @@ def test_env_checker_passes(actions):
     check_env(make(actions=actions).unwrapped, skip_render_check=True)
 
 
-def test_the_car_rolls_on_its_wheels_with_the_cart_poles_masses_and_force():
-    env = make().unwrapped
+# at the default 10 ms step the contact (its time constant 20 ms, two steps) gives a little more
+@pytest.mark.parametrize(("timestep", "height_change"), [(0.01, 3e-3), (0.002, 1e-3)])
+def test_the_car_rolls_on_its_wheels_with_the_cart_poles_masses_and_force(timestep, height_change):
+    env = make(timestep=timestep).unwrapped
+    assert env.model.opt.timestep == timestep and env.frame_skip == round(0.02 / timestep)
     assert env.model.body_subtreemass[env.model.body("car").id] == pytest.approx(1.1)  # car 1.0, pole 0.1
     assert env.dt == pytest.approx(0.02) and make().spec.max_episode_steps == 1000
     assert "slider" not in [env.model.joint(i).name for i in range(env.model.njnt)]  # no rail: a free car
@@ -36,7 +39,7 @@ def test_the_car_rolls_on_its_wheels_with_the_cart_poles_masses_and_force():
     for _ in range(10):
         env.step(np.ones(1, np.float32))
         heights.append(env.data.qpos[2])
-    assert np.ptp(heights) < 1e-3  # it drives on its wheels, neither sinking nor jumping
+    assert np.ptp(heights) < height_change  # it drives on its wheels, neither sinking nor jumping
     assert env.data.qvel[0] > 0.1  # and full torque moves it forward
 
 
@@ -57,9 +60,9 @@ def state_feedback(obs: np.ndarray) -> np.ndarray:
     return np.array([np.clip(0.1 * x + 4.0 * theta + 0.3 * x_dot + 0.8 * theta_dot, -1, 1)], np.float32)
 
 
-@pytest.mark.parametrize("seed", [0, 1, 2])
-def test_state_feedback_balances_for_the_whole_episode(seed):
-    env = make()
+@pytest.mark.parametrize(("seed", "timestep"), [(0, 0.01), (1, 0.01), (2, 0.01), (0, 0.002)])
+def test_state_feedback_balances_for_the_whole_episode(seed, timestep):
+    env = make(timestep=timestep)
     obs, _ = env.reset(seed=seed)
     steps = 0
     while True:
@@ -118,7 +121,14 @@ def test_the_start_is_near_upright_with_the_wheels_rolling_with_the_car():
 
 
 @pytest.mark.parametrize(
-    "bad", [{"task": "swingup"}, {"actions": "both"}, {"actions": "discrete", "discrete_forces": (20.0, 0.0)}]
+    "bad",
+    [
+        {"task": "swingup"},
+        {"actions": "both"},
+        {"actions": "discrete", "discrete_forces": (20.0, 0.0)},
+        {"timestep": 0.003},
+        {"timestep": 0.0},
+    ],
 )
 def test_bad_options_are_refused(bad):
     with pytest.raises(ValueError, match=list(bad)[-1]):

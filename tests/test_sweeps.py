@@ -78,23 +78,24 @@ def storage(sweep: Path) -> str:
 
 @pytest.mark.slow
 def test_the_papers_variants_through_joblib_then_aggregate_plot_and_skip_finished(tmp_path):
-    """The Bocsi & Csato preset's two paper variants x 2 seeds on the pole-balancing car, two jobs at a
-    time through the joblib launcher; then its tables, box plots and curves; then the same command
-    again, which finds every run finished."""
+    """The Bocsi & Csato preset's two paper variants x 2 seeds on the pole-balancing car, two jobs
+    (one per method, of 2 seeds each) at a time through the joblib launcher; then its tables, box
+    plots and curves; then the same command again, which finds every run finished."""
     sweep = tmp_path / "sweep"
     budget = ["trainer.max_episodes=20", "trainer.eval_episodes=1", f"hydra.sweep.dir={sweep}"]
-    overrides = ["experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "env=polecar", "seed=1000,1001"]
-    train_multirun(sweep, "-m", *overrides, *budget)
+    overrides = ["experiment=bocsi_csato", "bocsi_csato=vp_plain,ng_gaussian", "env=polecar", "seed=1000"]
+    train_multirun(sweep, "-m", *overrides, "seeds_per_job=2", *budget)
     jobs = job_dirs(sweep)
-    names = [f"bocsi_csato={m},env=polecar,seed={s}" for m in ("ng_gaussian", "vp_plain") for s in (1000, 1001)]
+    names = [f"bocsi_csato={m},env=polecar,seed=1000" for m in ("ng_gaussian", "vp_plain")]
     assert [",".join(j.name.split(",")[:3]) for j in jobs] == names
-    for job in jobs:
-        config = yaml.safe_load((job / ".hydra" / "config.yaml").read_text())
-        expected = ("reinforce", "plain") if "vp_plain" in job.name else ("npg", "normalised")
+    runs = [job / f"seed{seed}" for job in jobs for seed in (1000, 1001)]
+    for run in runs:
+        config = yaml.safe_load((run.parent / ".hydra" / "config.yaml").read_text())
+        expected = ("reinforce", "plain") if "vp_plain" in run.parent.name else ("npg", "normalised")
         assert (config["algo"]["name"], config["algo"]["step"]) == expected
         assert config["algo"]["exploration"] == "gaussian" and config["trainer"]["stop_when_converged"]
-        assert "episodes_to_converge" in json.loads((job / "summary.json").read_text())
-        (events,) = job.glob("events.out.tfevents.*")  # one TensorBoard run per job, with its hparams
+        assert "episodes_to_converge" in json.loads((run / "summary.json").read_text())
+        (events,) = run.glob("events.out.tfevents.*")  # one TensorBoard run per seed, with its hparams
         accumulator = EventAccumulator(str(events))
         accumulator.Reload()
         assert "_hparams_/session_start_info" in accumulator.PluginTagToContent("hparams")
@@ -120,7 +121,7 @@ def test_the_papers_variants_through_joblib_then_aggregate_plot_and_skip_finishe
     assert "4 runs in 2 groups" in printed
     assert_real_png(curves)
 
-    stamps = {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
-    rerun = train_multirun(sweep, "-m", *overrides, *budget)
+    stamps = {run: (run / "summary.json").stat().st_mtime_ns for run in runs}
+    rerun = train_multirun(sweep, "-m", *overrides, "seeds_per_job=2", *budget)
     assert rerun.stdout.count("has finished already") == 4
-    assert stamps == {job: (job / "summary.json").stat().st_mtime_ns for job in jobs}
+    assert stamps == {run: (run / "summary.json").stat().st_mtime_ns for run in runs}

@@ -8,3 +8,4 @@ task: balance          # its one task: keep the pole up for 20 s without leaving
 actions: continuous    # continuous (wheel torque in [-1, 1] of the motors' limit: at most 10 N of traction) | discrete (one of discrete_forces)
 discrete_forces: [-10.0, 0.0, 10.0]  # newtons of traction
 max_episode_steps: 1000
+timestep: 0.01         # s per physics step (implicit-fast Euler), 2 per action; any that divides 0.02, e.g. 0.002 (5x the physics per action)

@@ -3,12 +3,15 @@
 # pole-balancing car on a floor (env=polecar, the paper's robot): QL, FD, VP, NG and EA,
 # and the paper's readings of VP (plain gradient steps) and NG (Gaussian action noise); linear
 # policies; episodes until a good policy is found and until the learner's convergence test fires;
-# 80 fresh seeds each (1000-1079: no default was chosen on them), two jobs at a time:
+# 80 fresh seeds each (1000-1079: no default was chosen on them), two jobs at a time, each job
+# 10 seeds in turn (seed, seed+1, ..., seed+9; one config composed per job, not per run):
 #   make bocsi-csato   (= python train.py -m experiment=bocsi_csato, then scripts/aggregate.py on its runs)
 # A rerun skips the runs that have a summary.json. Fewer seeds or methods: a sweep on the command
-# line replaces the preset's, e.g. python train.py -m experiment=bocsi_csato 'seed=range(10)' bocsi_csato=vp,ng
+# line replaces the preset's, e.g. python train.py -m experiment=bocsi_csato 'seed=range(1000,1020,10)' bocsi_csato=vp,ng
 defaults:
   - override /hydra/launcher: joblib
+
+seeds_per_job: 10  # the runs of a job go to <job dir>/seed<k>
 
 trainer:
   rollout_workers: 1   # the two cores run two jobs; each rolls its populations out in-process
@@ -28,7 +31,7 @@ hydra:
     params:
       bocsi_csato: ql,fd,vp,ng,ea,vp_plain,ng_gaussian
       env: cartpole,polecar
-      seed: range(1000,1080)
+      seed: range(1000,1080,10)  # jobs of seeds 1000-1009, 1010-1019, ..., 1070-1079
   launcher:
     n_jobs: 2
   job:

@@ -6,12 +6,12 @@
   (0.8 kg chassis, four 0.05 kg wheels), a 0.1 kg pole of length 1.0 m. Each wheel has a motor
   of at most 0.125 N m: on wheels of 0.05 m radius the four give at most 10 N of traction, the
   cart-pole's force.
-  Physics at 500 Hz (timestep 0.002 s, implicit-fast Euler, which takes contacts well); the
-  environment acts at 50 Hz (frame_skip 10).
+  Physics at 100 Hz (timestep 0.01 s, implicit-fast Euler, which takes contacts well; the env's
+  timestep argument sets another); the environment acts at 50 Hz (two physics steps per action).
 -->
 <mujoco model="polecar">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.002" integrator="implicitfast" gravity="0 0 -9.81"/>
+  <option timestep="0.01" integrator="implicitfast" gravity="0 0 -9.81"/>
 
   <visual>
     <global offwidth="640" offheight="480"/>
