@@ -85,7 +85,8 @@ class PoleCarEnv(MujocoEnv):
         self._hinge_qvel = int(model.joint("hinge").dofadr[0])
         self._wheel_qvel = [int(model.joint(f"wheel_{w}").dofadr[0]) for w in ("fl", "fr", "bl", "br")]
         self._wheel_radius = float(model.geom("wheel_fl").size[0])
-        # views into the simulation's arrays, read at every step
+        # views into the simulation's arrays, read and written at every step
+        self._qpos, self._qvel, self._ctrl = self.data.qpos, self.data.qvel, self.data.ctrl
         self._pole_axis = self.data.xmat[model.body("pole").id].reshape(3, 3)[:, 2]
         self._car_heading = self.data.xmat[model.body("car").id].reshape(3, 3)[:, 0]
         self._rest_height = self._settled_height()
@@ -115,23 +116,26 @@ class PoleCarEnv(MujocoEnv):
 
     def step(self, action):
         control = motor_command(action, self._controls)
-        self.data.ctrl[:] = control
+        self._ctrl[:] = control
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 
-        observation = self._observation()
-        x, theta = float(observation[0]), float(observation[1])
-        distance = max(abs(x), abs(float(self.data.qpos[1])))
+        x, y, theta, x_dot, theta_dot = self._state()
+        distance = max(abs(x), abs(y))
         reward = (1 + math.cos(theta)) / 2 * (1 - min(1.0, (distance / ARENA_LIMIT) ** 2) / 2) * (1 - control**2 / 5)
         terminated = abs(theta) > ANGLE_LIMIT or distance > ARENA_LIMIT
+        observation = np.array((x, theta, x_dot, theta_dot), dtype=np.float32)
         return observation, reward, terminated, False, {"is_success": not terminated}
 
     # -- helpers -------------------------------------------------------------------------------
     def _observation(self) -> np.ndarray:
-        """[x, theta, x_dot, theta_dot]: theta from the pole's axis in the car's vertical plane."""
+        x, _, theta, x_dot, theta_dot = self._state()
+        return np.array((x, theta, x_dot, theta_dot), dtype=np.float32)
+
+    def _state(self) -> tuple[float, float, float, float, float]:
+        """x, y, theta, x_dot, theta_dot: theta from the pole's axis in the car's vertical plane."""
         axis_x, axis_y, axis_z = self._pole_axis.tolist()
         heading_x, heading_y, _ = self._car_heading.tolist()
         theta = math.atan2(axis_x * heading_x + axis_y * heading_y, axis_z)
-        qvel = self.data.qvel
-        pitch_rate = float(qvel[4])  # the free joint's angular velocity about the car's y axis
-        theta_dot = float(qvel[self._hinge_qvel]) + pitch_rate
-        return np.array((self.data.qpos[0], theta, qvel[0], theta_dot), dtype=np.float32)
+        x, y = self._qpos[0], self._qpos[1]
+        x_dot, pitch_rate = self._qvel[0], self._qvel[4]  # the free joint's angular velocity about the car's y axis
+        return float(x), float(y), theta, float(x_dot), float(self._qvel[self._hinge_qvel] + pitch_rate)

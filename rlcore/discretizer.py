@@ -8,6 +8,8 @@ interval, and a dimension with one bin is ignored. The box index is row-major ov
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from rlcore.errors import require
@@ -28,9 +30,15 @@ class StateDiscretizer:
         self.width = (np.asarray(high, dtype=np.float64) - self.low) / self.bins
         self.n_states = int(np.prod(self.bins))
         self.strides = np.cumprod(np.concatenate(([1], self.bins[:0:-1])))[::-1]
-        self.last_cell = (self.bins - 1).astype(np.float64)
+        # per dimension (low, width, last cell, stride), as python numbers: a step's few dimensions
+        # cost less in python than in numpy's calls
+        self._dimensions = [
+            (float(lo), float(w), float(b - 1), int(st))
+            for lo, w, b, st in zip(self.low, self.width, self.bins, self.strides, strict=True)
+        ]
 
     def __call__(self, obs: np.ndarray) -> int:
-        cells = np.floor((np.asarray(obs, dtype=np.float64) - self.low) / self.width)
-        # np.minimum / np.maximum rather than np.clip: the same cells, at a third less cost per step
-        return int(np.minimum(np.maximum(cells, 0.0), self.last_cell) @ self.strides)
+        box = 0
+        for value, (low, width, last_cell, stride) in zip(obs.tolist(), self._dimensions, strict=True):
+            box += math.floor(min(max((value - low) / width, 0.0), last_cell)) * stride
+        return box

@@ -81,6 +81,9 @@ class PolicyLayout:
     def policy(self, theta: np.ndarray):
         """The policy of one episode, obs -> action (a DMP layout's is time-indexed: rlcore/dmp.py)."""
         layers = self.layers(theta)
+        if not self.hidden:  # a linear policy, the commonest, without the layer loop
+            ((weight, bias),) = layers
+            return lambda obs: weight @ obs + bias
         return lambda obs: self.forward(layers, obs)
 
 
