@@ -5,8 +5,9 @@ stays, so ``frame_skip`` = control period / time step) is run from fixed starts 
 resets, seeds 0-4) under fixed open-loop action sequences (none, uniform random per control step,
 a sine sweep of the full range), and its joint positions and velocities after 1 s and 5 s are
 compared with a reference: today's integrator at a quarter of today's time step, the closest to
-the exact trajectory here. A case's error is the largest absolute difference over the joints
-(metres or radians; per second for velocities). Today's setting (the model's own, the first row)
+the exact trajectory here (on the pole-balancing car, whose 10 ms step is coarse: at 0.5 ms). A
+case's error is the largest absolute difference over the joints (metres or radians; per second
+for velocities). Today's setting (the model's own, the first row)
 has an error too, and where the motion hits contacts or joint limits it is large: there the
 trajectory is not settled at any of these time steps.
 
@@ -53,7 +54,9 @@ STARTS = range(5)
 INTEGRATORS = {"Euler": mujoco.mjtIntegrator.mjINT_EULER, "RK4": mujoco.mjtIntegrator.mjINT_RK4,
                "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST}  # fmt: skip
 
-# robot: (env id, env kwargs, candidate settings (integrator, time step s)); today's setting first
+# robot: (env id, env kwargs, candidate settings (integrator, time step s)); today's setting first;
+# a robot in REFERENCES is compared with that time step instead of today's / REFERENCE_REFINEMENT
+REFERENCES = {"polecar": 0.0005}
 ROBOTS = {
     "cartpole (balance starts, open loop: into the end stops)": ("rlcore/CartPole-v0", {"task": "balance"}, [
         ("RK4", 0.002), ("RK4", 0.004), ("RK4", 0.005), ("RK4", 0.01), ("RK4", 0.02),
@@ -61,7 +64,7 @@ ROBOTS = {
     "cartpole (swing-up starts)": ("rlcore/CartPole-v0", {"task": "swingup"}, [
         ("RK4", 0.002), ("RK4", 0.004), ("RK4", 0.005), ("RK4", 0.01), ("RK4", 0.02)]),
     "polecar": ("rlcore/PoleCar-v0", {}, [
-        ("implicitfast", 0.002), ("implicitfast", 0.004), ("implicitfast", 0.005), ("implicitfast", 0.01)]),
+        ("implicitfast", 0.01), ("implicitfast", 0.002), ("implicitfast", 0.004), ("implicitfast", 0.005)]),
     "standup": ("rlcore/StandUp-v0", {}, [
         ("Euler", 0.004), ("Euler", 0.005), ("Euler", 0.01), ("implicitfast", 0.004), ("implicitfast", 0.01)]),
     "ball_in_cup (noisy starts)": ("rlcore/BallInCup-v0", {"task": "catch_noisy"}, [
@@ -107,7 +110,7 @@ def configure(env: gym.Env, integrator: str, timestep: float, control_period: fl
     raw.frame_skip = frame_skip
 
 
-def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds: int) -> list[dict]:
+def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds: int, reference_dt=None) -> list[dict]:
     env = gym.make(env_id, **kwargs)
     control_period = env.unwrapped.dt
     steps = round(max(HORIZONS_S) / control_period)
@@ -115,7 +118,7 @@ def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds
     sequences = action_sequences(env.action_space, steps, control_period)
     cases = [(start, name) for start in STARTS for name in sequences]
     today = settings[0]
-    reference = (today[0], today[1] / REFERENCE_REFINEMENT)
+    reference = (today[0], reference_dt or today[1] / REFERENCE_REFINEMENT)
     trajectories, constrained, seconds = {}, {}, {setting: [] for setting in settings}
     for round_ in range(rounds):  # settings interleaved, so that other load spreads over all of them
         for setting in ([reference] if round_ == 0 else []) + settings:
@@ -159,6 +162,7 @@ def measure(env_id: str, kwargs: dict, settings: list[tuple[str, float]], rounds
 
 
 BALANCE_REFERENCE = 0.0005  # s: the reference's time step, with the robot's integrator
+EARLY_STEPS = 25  # 0.5 s: before a closed loop's divergence, the error of the step itself
 # robot: (env id, env kwargs, integrator, candidate time steps (s)); the env's own setting is among them
 BALANCE_TASKS = {
     "cartpole": ("rlcore/CartPole-v0", {"task": "balance"}, "RK4", [0.002, 0.005, 0.01, 0.02]),
@@ -201,6 +205,7 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
         "zero": lambda k: lambda step, state: 0.0,
     }
     errors = {dt: {"position": 0.0, "velocity": 0.0, "lengths_differ": 0} for dt in settings}
+    early = {dt: [] for dt in settings}  # per episode, |x| and |theta| errors after EARLY_STEPS
     steps = 0
     for start in range(20):
         for forces in cases.values():
@@ -213,6 +218,8 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
                 errors[dt]["position"] = max(errors[dt]["position"], float(difference[:, :2].max()))
                 errors[dt]["velocity"] = max(errors[dt]["velocity"], float(difference[:, 2:].max()))
                 errors[dt]["lengths_differ"] += len(states) != len(reference)
+                if n >= EARLY_STEPS:
+                    early[dt].append(difference[EARLY_STEPS - 1, :2])
     seconds = {dt: [] for dt in settings}
     for _ in range(rounds):
         for dt in settings:
@@ -230,6 +237,8 @@ def measure_balance_task(robot: str, rounds: int) -> list[dict]:
         {"integrator": integrator, "timestep_s": dt, "frame_skip": round(control_period / dt), "cases": 20 * len(cases),
          "control_steps": steps, "position_error": errors[dt]["position"], "velocity_error": errors[dt]["velocity"],
          "episode_lengths_differ": errors[dt]["lengths_differ"],
+         "median_x_error_early": float(np.median([e[0] for e in early[dt]])),
+         "median_theta_error_early": float(np.median([e[1] for e in early[dt]])), "early_episodes": len(early[dt]),
          "within_tolerance": bool(errors[dt]["position"] <= POSITION_TOLERANCE
                                   and errors[dt]["velocity"] <= VELOCITY_TOLERANCE),
          "us_per_control_step": 1e6 * statistics.median(seconds[dt]),
@@ -245,12 +254,14 @@ def main() -> None:
     args = parser.parse_args()
 
     results = {
-        name: measure(env_id, kwargs, settings, args.rounds) for name, (env_id, kwargs, settings) in ROBOTS.items()
+        name: measure(env_id, kwargs, settings, args.rounds, REFERENCES.get(name))
+        for name, (env_id, kwargs, settings) in ROBOTS.items()
     }
     balance = {robot: measure_balance_task(robot, args.rounds) for robot in BALANCE_TASKS}
     result = {
         **provenance(), "position_tolerance": POSITION_TOLERANCE, "velocity_tolerance": VELOCITY_TOLERANCE,
-        "today_factor": TODAY_FACTOR, "reference_refinement": REFERENCE_REFINEMENT, "robots": results,
+        "today_factor": TODAY_FACTOR, "reference_refinement": REFERENCE_REFINEMENT, "references_s": REFERENCES,
+        "robots": results,
         "balance_tasks": balance,
     }  # fmt: skip
     args.out.mkdir(parents=True, exist_ok=True)
@@ -260,7 +271,8 @@ def main() -> None:
         "",
         f"commit {result['commit']}, {result['date']}, {result['machine']}",
         "",
-        "Largest absolute difference from the reference (today's integrator at a quarter of today's time step)",
+        "Largest absolute difference from the reference (today's integrator at a quarter of today's time step;",
+        "on the pole-balancing car, at 0.5 ms)",
         "over 5 starts x 3 open-loop action sequences (none, random, sine), in joint positions (m or rad) and",
         "velocities (per s), after 1 s and 5 s; the first row of each robot is today's setting. Free: the largest",
         "position error of the cases and horizons in which the reference met no contact or joint limit (how many",
@@ -288,16 +300,20 @@ def main() -> None:
                   "random and zero forces until the reference's episode ends;",
                   f"{rows[0]['control_steps']} control steps), against {integrator} at "
                   f"{1000 * BALANCE_REFERENCE:g} ms;",
-                  "the largest error in the observation [x, theta | x_dot, theta_dot] over every control step.",
+                  "the largest error in the observation [x, theta | x_dot, theta_dot] over every control step;",
+                  f"after {EARLY_STEPS} control steps (0.5 s), the median error in x and theta over the episodes",
+                  "that lasted as long (the error of the step itself, before a closed loop carries it on).",
                   f"The env's setting: {integrator} at {1000 * own['timestep_s']:g} ms, "
                   f"{own['frame_skip']} step(s) per action.", "",
                   "| integrator | time step (ms) | frame_skip | position error | velocity error "
+                  "| x error at 0.5 s | theta error at 0.5 s "
                   "| episode lengths that differ | within tolerance | us per control step | speed-up |",
-                  "|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
+                  "|---|---|---|---|---|---|---|---|---|---|---|"]  # fmt: skip
         for r in rows:
             lines.append(
                 f"| {r['integrator']} | {1000 * r['timestep_s']:g} | {r['frame_skip']} | {r['position_error']:.1e} "
-                f"| {r['velocity_error']:.1e} | {r['episode_lengths_differ']} of {r['cases']} "
+                f"| {r['velocity_error']:.1e} | {r['median_x_error_early']:.1e} | {r['median_theta_error_early']:.1e} "
+                f"| {r['episode_lengths_differ']} of {r['cases']} "
                 f"| {r['within_tolerance']} | {r['us_per_control_step']:.1f} | {r['speed_up']:.2f}x |"
             )
     table = "\n".join(lines) + "\n"
