@@ -57,6 +57,7 @@ class Progress:
     episodes_to_converge: int | None = None
     convergence_values: list[float] = field(default_factory=list)  # per iteration, the last 2 windows
     wall_time_s: float = 0.0
+    failed_starts: list[int] = field(default_factory=list)  # evaluation starts, the latest failure first
 
 
 class Trainer:
@@ -205,17 +206,22 @@ class Trainer:
         With ``eval_stop_at_failure`` an evaluation ends as soon as too many episodes have failed
         for it to reach ``eval_success_threshold``: it falls short either way, so
         ``episodes_to_solve`` is the same, and the episodes not run are not averaged into
-        ``eval/mean_reward``. The evaluation that ends the run always runs every episode (it
-        gives ``final_eval_return``).
+        ``eval/mean_reward``. It runs the starts that failed before first, the latest first: a
+        policy that failed from a start tends to fail there again, and ends the evaluation sooner.
+        The evaluation that ends the run always runs every episode (it gives ``final_eval_return``).
         """
         seeds = [self.seed + EVAL_SEED_OFFSET + k for k in range(self.config.eval_episodes)]
         needed = self.successes_needed()
         if self.config.eval_stop_at_failure and not self._done():
+            failed = self.progress.failed_starts
             results = []
-            for seed in seeds:
-                results += self._greedy_episodes([seed])
+            for start in failed + [k for k in range(len(seeds)) if k not in failed]:
+                results += self._greedy_episodes([seeds[start]])
+                if not results[-1][-1]:
+                    failed = [start] + [k for k in failed if k != start]
                 if sum(not success for *_, success in results) > len(seeds) - needed:
                     break
+            self.progress.failed_starts = failed
         else:
             results = self._greedy_episodes(seeds)
         returns, lengths, successes = zip(*results, strict=True)

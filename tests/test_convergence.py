@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import pytest
 
+from rlcore.config import TrainerConfig
 from rlcore.errors import ConfigError
 from rlcore.run import run
+from rlcore.trainer import EVAL_SEED_OFFSET, Progress, Trainer
 
 from .conftest import compose_train, logged, read_summary
 
@@ -74,3 +76,27 @@ def test_return_change_fires_once_two_windows_of_training_returns_agree(run_dir)
 def test_a_metric_the_learner_does_not_log_is_refused_naming_those_it_does(run_dir):
     with pytest.raises(ConfigError, match="one of the metrics this learner logs: train/gradient_norm, train/sigma"):
         train_in_process(run_dir, "trainer.convergence_test=train/foo")
+
+
+def test_an_evaluation_that_stops_at_failure_tries_the_starts_that_failed_last_first():
+    """Each evaluation begins with the starts that failed in the ones before (the latest first)
+    and ends at its first failure; one that passes runs every start."""
+    trainer = object.__new__(Trainer)  # only what _evaluate reads
+    trainer.config, trainer.seed, trainer.progress = TrainerConfig(eval_stop_at_failure=True), 0, Progress()
+    failing, tried = set(), []
+
+    def greedy_episodes(seeds):
+        (start,) = [seed - EVAL_SEED_OFFSET for seed in seeds]
+        tried.append(start)
+        return [(1.0, 10, start not in failing)]
+
+    trainer._greedy_episodes = greedy_episodes
+    evaluations = []
+    for failing_now in ({3}, {3}, {1}, {1, 3}, set()):
+        failing.clear()
+        failing.update(failing_now)
+        tried.clear()
+        trainer._evaluate()
+        evaluations.append(list(tried))
+    assert evaluations == [[0, 1, 2, 3], [3], [3, 0, 1], [1], [1, 3, 0, 2, 4]]
+    assert trainer.progress.episodes_to_solve == 0  # the last one passed, at every start
