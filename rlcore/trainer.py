@@ -213,15 +213,15 @@ class Trainer:
         seeds = [self.seed + EVAL_SEED_OFFSET + k for k in range(self.config.eval_episodes)]
         needed = self.successes_needed()
         if self.config.eval_stop_at_failure and not self._done():
-            failed = self.progress.failed_starts
-            results = []
+            failed, by_start = self.progress.failed_starts, {}
             for start in failed + [k for k in range(len(seeds)) if k not in failed]:
-                results += self._greedy_episodes([seeds[start]])
-                if not results[-1][-1]:
+                (by_start[start],) = self._greedy_episodes([seeds[start]])
+                if not by_start[start][-1]:
                     failed = [start] + [k for k in failed if k != start]
-                if sum(not success for *_, success in results) > len(seeds) - needed:
+                if sum(not success for *_, success in by_start.values()) > len(seeds) - needed:
                     break
             self.progress.failed_starts = failed
+            results = [by_start[start] for start in sorted(by_start)]  # averaged in the starts' order
         else:
             results = self._greedy_episodes(seeds)
         returns, lengths, successes = zip(*results, strict=True)

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from rlcore.config import TrainerConfig
@@ -88,7 +89,7 @@ def test_an_evaluation_that_stops_at_failure_tries_the_starts_that_failed_last_f
     def greedy_episodes(seeds):
         (start,) = [seed - EVAL_SEED_OFFSET for seed in seeds]
         tried.append(start)
-        return [(1.0, 10, start not in failing)]
+        return [(start / 3 + 0.1, 10, start not in failing)]
 
     trainer._greedy_episodes = greedy_episodes
     evaluations = []
@@ -96,7 +97,9 @@ def test_an_evaluation_that_stops_at_failure_tries_the_starts_that_failed_last_f
         failing.clear()
         failing.update(failing_now)
         tried.clear()
-        trainer._evaluate()
+        metrics = trainer._evaluate()
         evaluations.append(list(tried))
     assert evaluations == [[0, 1, 2, 3], [3], [3, 0, 1], [1], [1, 3, 0, 2, 4]]
     assert trainer.progress.episodes_to_solve == 0  # the last one passed, at every start
+    # its returns averaged in the starts' order, to the last bit, as an evaluation in order does
+    assert metrics["eval/mean_reward"] == float(np.mean([start / 3 + 0.1 for start in range(5)]))
