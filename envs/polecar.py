@@ -54,6 +54,12 @@ START_SPREAD = 0.05
 CONTROL_PERIOD = 0.02  # s: the agent acts at 50 Hz
 
 
+def steps_per_action(timestep: float) -> int:
+    """Physics steps of ``timestep`` s in one action's 20 ms; 0 where ``timestep`` does not divide it."""
+    steps = round(CONTROL_PERIOD / timestep) if timestep > 0 else 0
+    return steps if steps >= 1 and abs(steps * timestep - CONTROL_PERIOD) < 1e-9 else 0
+
+
 class PoleCarEnv(MujocoEnv):
     """Pole-balancing car on a floor; see the module docstring for observation, reward and task."""
 
@@ -73,8 +79,8 @@ class PoleCarEnv(MujocoEnv):
             raise ValueError(f"task={task!r} is not one of ['balance']")
         if actions not in ACTIONS:
             raise ValueError(f"actions={actions!r} is not one of {list(ACTIONS)}")
-        frame_skip = round(CONTROL_PERIOD / timestep) if timestep > 0 else 0
-        if frame_skip < 1 or abs(frame_skip * timestep - CONTROL_PERIOD) > 1e-9:
+        frame_skip = steps_per_action(timestep)
+        if not frame_skip:
             raise ValueError(
                 f"timestep={timestep!r} must divide the control period of {CONTROL_PERIOD} s (e.g. 0.01, 0.002)"
             )

@@ -18,7 +18,7 @@ from omegaconf import MISSING, DictConfig, OmegaConf
 
 from rlcore.algos import ALGORITHMS
 from rlcore.dmp import DEMONSTRATION_ENVS
-from rlcore.envs import ball_in_cup, bicycle, gridworld
+from rlcore.envs import ball_in_cup, bicycle, gridworld, polecar
 from rlcore.envs.cartpole import ACTIONS, OBSERVATIONS, TASKS
 from rlcore.errors import ConfigError, UnknownKeyError, require
 from rlcore.sizes import FLOAT64, check_memory
@@ -176,10 +176,8 @@ class PoleCarConfig:
     def __post_init__(self):
         require(self.task == "balance", "task", self.task, "the pole-balancing car has one task: balance")
         check_force_actions(self)
-        steps_per_action = round(0.02 / self.timestep) if self.timestep > 0 else 0
-        divides = steps_per_action >= 1 and abs(steps_per_action * self.timestep - 0.02) < 1e-9
         require(
-            divides,
+            polecar.steps_per_action(self.timestep) > 0,
             "timestep",
             self.timestep,
             "a physics step in s that divides the 0.02 s control period (e.g. 0.01, 0.002)",
