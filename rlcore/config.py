@@ -45,6 +45,7 @@ class TrainerConfig:
     eval_after_solved: bool = True
     eval_success_threshold: float = 1.0
     checkpoint_every: int = 1
+    checkpoint_interval_s: float = 0.0
     progress: bool = True
     torch_threads: int = 1
     rollout_workers: int = 2
@@ -80,6 +81,12 @@ class TrainerConfig:
             "return_change, or train/<a metric the learner logs>, e.g. train/gradient_norm",
         )
         require(self.convergence_threshold >= 0, "convergence_threshold", self.convergence_threshold, ">= 0")
+        require(
+            math.isfinite(self.checkpoint_interval_s) and self.checkpoint_interval_s >= 0,
+            "checkpoint_interval_s",
+            self.checkpoint_interval_s,
+            "seconds >= 0 (0: a checkpoint every checkpoint_every iterations)",
+        )
         require(
             0 < self.eval_success_threshold <= 1,
             "eval_success_threshold",

@@ -13,6 +13,11 @@ all of them) sets ``episodes_to_solve`` (training episodes consumed so far), the
 measure learning by. The learner's own convergence test (``convergence_test``: the training
 return stops changing, or a metric the learner logs, such as its gradient norm, falls below a
 threshold) sets ``episodes_to_converge``, which Bocsi & Csato count (seed 001, sec. 3).
+
+After every ``checkpoint_every`` iterations, once ``checkpoint_interval_s`` seconds of training
+have passed since the last checkpoint (0: at once), the whole training state is written to
+``checkpoint.pt``; the last iteration always writes it. A resumed run continues from it with the
+same numbers as a run never interrupted, so the interval trades only the work replayed.
 """
 
 from __future__ import annotations
@@ -96,6 +101,7 @@ class Trainer:
         """Train until the episode budget is spent (or, with ``stop_when_solved``, solved)."""
         config, progress = self.config, self.progress
         session_start, session_steps = time.perf_counter(), 0
+        last_checkpoint = session_start
         wall_time_before = progress.wall_time_s
         bar = tqdm(total=config.max_episodes, initial=progress.episodes, unit="ep", disable=not config.progress)
         while not self._done():
@@ -132,9 +138,13 @@ class Trainer:
                 eval=f"{progress.last_eval_return:.1f}" if progress.last_eval_return is not None else "-",
                 solved_at=progress.episodes_to_solve,
             )
-            if progress.iterations % config.checkpoint_every == 0 or self._done():
+            since_checkpoint = time.perf_counter() - last_checkpoint
+            if self._done() or (
+                progress.iterations % config.checkpoint_every == 0 and since_checkpoint >= config.checkpoint_interval_s
+            ):
                 logger.flush()
                 self.save_checkpoint()
+                last_checkpoint = time.perf_counter()
         bar.close()
         return progress
 

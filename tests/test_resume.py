@@ -302,3 +302,31 @@ def assert_resumes_exactly(overrides: list[str], tmp_path: Path) -> None:
     run(config(20), halves)
     assert learning_scalars(halves) == learning_scalars(whole)
     assert {k: read_summary(halves)[k] for k in RESULT_KEYS} == {k: read_summary(whole)[k] for k in RESULT_KEYS}
+
+
+@pytest.mark.parametrize(
+    "settings,written",
+    [
+        (["trainer.checkpoint_every=3"], [3, 6, 8]),  # the last iteration always writes one
+        (["trainer.checkpoint_interval_s=3600"], [8]),  # an hour of training has not passed
+    ],
+    ids=["every-3-iterations", "an-hour-apart"],
+)
+def test_checkpoints_are_written_as_often_as_asked(settings, written, tmp_path, monkeypatch):
+    from rlcore.run import run
+    from rlcore.trainer import Trainer
+
+    real_save, saved_at = Trainer.save_checkpoint, []
+
+    def save_and_count(self):
+        saved_at.append(self.progress.iterations)
+        real_save(self)
+
+    monkeypatch.setattr(Trainer, "save_checkpoint", save_and_count)
+    run(compose_train(*SHORT_RUN, *settings, "trainer.progress=false"), tmp_path / "run")
+    assert saved_at == written
+    # how often a run checkpoints changes nothing it learns
+    summary = {k: read_summary(tmp_path / "run")[k] for k in RESULT_KEYS}
+    every_iteration = tmp_path / "every"
+    run(compose_train(*SHORT_RUN, "trainer.progress=false"), every_iteration)
+    assert summary == {k: read_summary(every_iteration)[k] for k in RESULT_KEYS}

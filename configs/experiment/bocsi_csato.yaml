@@ -18,6 +18,7 @@ trainer:
   progress: false      # 400 progress bars would interleave
   eval_stop_at_failure: true  # only episodes_to_solve is compared: evaluations end at their first failure
   eval_after_solved: false    # and no evaluations between the solve and the end of the run
+  checkpoint_interval_s: 30   # runs of seconds: a checkpoint at the end, or after 30 s (an interruption replays at most that)
   stop_when_converged: true   # a run ends once it has solved the task and its convergence test has fired
   convergence_test: return_change  # the paper's counting: the training return stops changing,
   convergence_window: 5            # over two windows of 5 iterations,

@@ -12,6 +12,7 @@ eval_success_threshold: 1.0  # the fraction of evaluation episodes that must suc
 eval_stop_at_failure: false  # end an evaluation once it cannot reach the threshold (same episodes_to_solve, less time)
 eval_after_solved: true      # keep evaluating after the solve (false: only at the end of the run; same episodes_to_solve)
 checkpoint_every: 1        # iterations between checkpoints
+checkpoint_interval_s: 0   # and at least this many seconds of training (the run's last iteration always writes one)
 progress: true             # progress bar on the console
 torch_threads: 1           # small networks run fastest on one thread
 rollout_workers: 2         # processes rolling out a policy-search population (1: in this process)
