@@ -29,7 +29,7 @@ class QLearningConfig(TabularConfig):
 
 class QLearning(TabularLearner):
     def observe(self, obs, action, reward, next_obs, terminated) -> None:
-        next_value = 0.0 if terminated else self.q[self.state(next_obs)].max()
+        next_value = 0.0 if terminated else self.max_q(self.state(next_obs))
         target = reward + self.config.gamma * next_value
         self.step_towards(self.state(obs), action, target, self.config.learning_rate)
 

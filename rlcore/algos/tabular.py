@@ -87,6 +87,7 @@ class TabularLearner(StepLearner):
         self.epsilon = config.epsilon  # the exploration rate now (MC's may decay)
         self.rng = np.random.default_rng(seed)
         self.squared_error_sum, self.updates = 0.0, 0
+        self._last_observation, self._last_box = None, 0
         model = model_of(env_model)
         if model is None or len(model.terminal) != n_states:
             self.optimal_values, self.nonterminal = None, None
@@ -97,7 +98,14 @@ class TabularLearner(StepLearner):
             self.nonterminal = ~model.terminal
 
     def state(self, obs) -> int:
-        return int(obs) if self.discretizer is None else self.discretizer(obs)
+        """The table row of ``obs``. A step asks for each observation twice (``act`` on it, then
+        ``observe`` on it as the next or the last one), so the last box found is remembered."""
+        if self.discretizer is None:
+            return int(obs)
+        key = obs.tobytes()
+        if key != self._last_observation:
+            self._last_observation, self._last_box = key, self.discretizer(obs)
+        return self._last_box
 
     def act(self, obs, explore: bool) -> int:
         q = self.q[self.state(obs)]
@@ -105,7 +113,15 @@ class TabularLearner(StepLearner):
             return int(q.argmax())
         if self.rng.random() < self.epsilon:
             return int(self.rng.integers(self.n_actions))
-        return int(self.rng.choice(np.flatnonzero(q == q.max())))
+        values = q.tolist()  # a few actions: python's max and comparisons cost less than numpy's calls
+        best = max(values)
+        ties = [action for action, value in enumerate(values) if value == best]
+        # numpy's choice among one draws no random number: the same stream as choosing always
+        return ties[0] if len(ties) == 1 else int(self.rng.choice(ties))
+
+    def max_q(self, state: int) -> float:
+        """max_a Q(s, a)."""
+        return max(self.q[state].tolist())
 
     def epsilon_greedy_value(self, state: int) -> float:
         """sum_a pi(a | s) Q(s, a) under the epsilon-greedy policy (ties share the greedy mass)."""
