@@ -18,6 +18,11 @@ score is that of this draw::
 
 For an MLP policy no such density exists; its SDE score is the per-step form of Rueckstiess et
 al. (2008), a_t ~ N(f(s_t; theta), sigma^2 |s_t|^2) summed over the steps as if they were independent.
+
+A linear policy with ``gaussian`` noise has its score in closed form too: with the residuals
+r_t = a_t - W s_t - b, psi_W = sum_t r_t s_t^T / sigma^2, psi_b = sum_t r_t / sigma^2 and
+psi_log sigma = sum_t (r_t^2 / sigma^2 - 1); autograd gives the same to rounding, at about 20
+times the cost for an episode of a few dozen steps. Other policies go through autograd.
 """
 
 from __future__ import annotations
@@ -79,12 +84,48 @@ def linear_sde_score_vectors(log_sigma: np.ndarray, episodes: list[Episode]) -> 
     return np.asarray(rows)
 
 
+def linear_gaussian_score_vectors(
+    layout: PolicyLayout, theta: np.ndarray, log_sigma: np.ndarray, episodes: list[Episode]
+) -> np.ndarray:
+    """psi_n = grad_[W, b, log sigma] sum_t log N(a_t; W s_t + b, sigma^2), one row per episode."""
+    ((weight, bias),) = layout.layers(theta)
+    variance = np.exp(2 * log_sigma)
+    clamped = variance < 1e-12  # as step_variances: the variance's floor, which log sigma does not move
+    variance = np.maximum(variance, 1e-12)
+    rows = []
+    for episode in episodes:
+        residuals = episode.actions - episode.observations @ weight.T - bias  # (steps, action_dim)
+        score_mean = residuals / variance
+        score_weight = score_mean.T @ episode.observations
+        score_log_sigma = np.where(clamped, 0.0, (score_mean * residuals - 1).sum(axis=0))
+        rows.append(np.concatenate([score_weight.reshape(-1), score_mean.sum(axis=0), score_log_sigma]))
+    return np.asarray(rows)
+
+
 def score_vectors(
-    layout: PolicyLayout, theta: np.ndarray, log_sigma: np.ndarray, episodes: list[Episode], exploration: str
+    layout: PolicyLayout | DMPLayout,
+    theta: np.ndarray,
+    log_sigma: np.ndarray,
+    episodes: list[Episode],
+    exploration: str,
 ) -> np.ndarray:
     """psi_n = grad_[theta, log sigma] log p(episode n), one row per episode (see the module docstring)."""
-    if exploration == "sde" and isinstance(layout, PolicyLayout) and not layout.hidden:
+    linear = isinstance(layout, PolicyLayout) and not layout.hidden
+    if linear and exploration == "sde":
         return linear_sde_score_vectors(log_sigma, episodes)
+    if linear and exploration == "gaussian":
+        return linear_gaussian_score_vectors(layout, theta, log_sigma, episodes)
+    return autograd_score_vectors(layout, theta, log_sigma, episodes, exploration)
+
+
+def autograd_score_vectors(
+    layout: PolicyLayout | DMPLayout,
+    theta: np.ndarray,
+    log_sigma: np.ndarray,
+    episodes: list[Episode],
+    exploration: str,
+) -> np.ndarray:
+    """psi_n = grad_[theta, log sigma] sum_t log N(a_t; f(s_t; theta), var(s_t)) by autograd."""
     module = policy_module(layout).double()
     nn.utils.vector_to_parameters(torch.as_tensor(theta, dtype=torch.float64), module.parameters())
     log_sigma_tensor = torch.as_tensor(log_sigma, dtype=torch.float64).requires_grad_(True)

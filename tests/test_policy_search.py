@@ -132,6 +132,21 @@ def test_score_vector_matches_the_closed_form_of_the_1d_linear_controller():
     assert psi[2] / sigma == pytest.approx(expected_sigma)  # psi holds d/d(log sigma) = sigma * d/d(sigma)
 
 
+def test_closed_form_score_of_a_linear_gaussian_policy_is_autograds():
+    from rlcore.episode import Episode
+    from rlcore.likelihood import autograd_score_vectors, score_vectors
+
+    rng = np.random.default_rng(2)
+    layout = PolicyLayout(obs_dim=4, action_dim=2)
+    theta, log_sigma = rng.normal(size=layout.size), np.log([0.3, 1.7])
+    episodes = [
+        Episode(0.0, steps, False, observations=rng.normal(size=(steps, 4)), actions=rng.normal(size=(steps, 2)))
+        for steps in (1, 7, 40)
+    ]
+    closed_form = score_vectors(layout, theta, log_sigma, episodes, "gaussian")
+    np.testing.assert_allclose(closed_form, autograd_score_vectors(layout, theta, log_sigma, episodes, "gaussian"))
+
+
 @pytest.mark.parametrize("estimator", ["reinforce", "enac", "fisher"])
 def test_likelihood_ratio_updates_ascend_j(estimator):
     """J(theta) = -sum_t (a_t - 2 s_t)^2 is largest at theta = 2: from theta = 0 every estimate points up."""
