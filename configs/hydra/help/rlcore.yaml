@@ -37,7 +37,7 @@ template: |
   trainer.eval_stop_at_failure  end an evaluation once it cannot reach the threshold (same episodes_to_solve, less time)
   trainer.eval_after_solved     keep evaluating after the solve (false: only at the end of the run; same episodes_to_solve)
   trainer.checkpoint_every      iterations between checkpoints
-  trainer.checkpoint_interval_s and at least this many seconds of training (the last iteration always writes one)
+  trainer.checkpoint_interval_s and at least this many seconds of training (the run's last iteration always writes one)
   trainer.progress              progress bar on the console
   trainer.torch_threads         small networks run fastest on one thread
   trainer.rollout_workers       processes rolling out a policy-search population (1: in this process)
