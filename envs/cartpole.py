@@ -90,6 +90,8 @@ class CartPoleEnv(MujocoEnv):
         timestep, frame_skip = PHYSICS[task]
         self.load_model(MODEL_PATH, frame_skip, render_mode, width, height, timestep)
         self.max_force = float(self.model.actuator_gear[0, 0])
+        # views into the simulation's arrays, read and written at every step
+        self._qpos, self._qvel, self._ctrl = self.data.qpos, self.data.qvel, self.data.ctrl
 
         self.action_space, self._controls = force_actions(actions, discrete_forces, self.max_force)
         if observation == "angle":
@@ -117,12 +119,12 @@ class CartPoleEnv(MujocoEnv):
 
     def step(self, action):
         control = motor_command(action, self._controls)
-        self.data.ctrl[0] = control
+        self._ctrl[0] = control
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 
-        x, theta = self.data.qpos.tolist()  # python floats: cheaper than numpy scalars below
-        x_dot, theta_dot = self.data.qvel.tolist()
-        theta = (theta + math.pi) % (2 * math.pi) - math.pi
+        x, angle = self._qpos.tolist()  # python floats: cheaper than numpy scalars below
+        x_dot, theta_dot = self._qvel.tolist()
+        theta = wrap_angle(angle)
         upright = abs(theta) <= ANGLE_LIMIT
         self._upright_steps = self._upright_steps + 1 if upright else 0
 
@@ -134,13 +136,22 @@ class CartPoleEnv(MujocoEnv):
             reward *= (1 + math.exp(-(theta_dot**2) / 25)) / 2
             terminated = False
             success = self._upright_steps >= UPRIGHT_STEPS_FOR_SWINGUP_SUCCESS
-        return self._observation(), reward, terminated, False, {"is_success": success}
+        observation = self._observation_of(x, angle, theta, x_dot, theta_dot)
+        return observation, reward, terminated, False, {"is_success": success}
 
     # -- helpers -------------------------------------------------------------------------------
     def _observation(self) -> np.ndarray:
-        x, theta = self.data.qpos.tolist()
-        x_dot, theta_dot = self.data.qvel.tolist()
+        x, angle = self._qpos.tolist()
+        x_dot, theta_dot = self._qvel.tolist()
+        return self._observation_of(x, angle, wrap_angle(angle), x_dot, theta_dot)
+
+    def _observation_of(self, x: float, angle: float, theta: float, x_dot: float, theta_dot: float) -> np.ndarray:
+        """The observation of the state; ``angle`` is the hinge's, ``theta`` it wrapped to [-pi, pi)."""
         if self.observation == "sincos":
-            return np.array((x, math.cos(theta), math.sin(theta), x_dot, theta_dot), dtype=np.float32)
-        theta = (theta + math.pi) % (2 * math.pi) - math.pi
+            return np.array((x, math.cos(angle), math.sin(angle), x_dot, theta_dot), dtype=np.float32)
         return np.array((x, theta, x_dot, theta_dot), dtype=np.float32)
+
+
+def wrap_angle(angle: float) -> float:
+    """The angle in [-pi, pi)."""
+    return (angle + math.pi) % (2 * math.pi) - math.pi

@@ -81,10 +81,29 @@ class PolicyLayout:
     def policy(self, theta: np.ndarray):
         """The policy of one episode, obs -> action (a DMP layout's is time-indexed: rlcore/dmp.py)."""
         layers = self.layers(theta)
-        if not self.hidden:  # a linear policy, the commonest, without the layer loop
+        if not self.hidden:
             ((weight, bias),) = layers
-            return lambda obs: weight @ obs + bias
+            return linear_policy(weight, bias)
         return lambda obs: self.forward(layers, obs)
+
+
+def linear_policy(weight: np.ndarray, bias: np.ndarray):
+    """obs -> weight @ obs + bias. A policy of one action (the pole-balancing robots') sums in
+    python floats, left to right as numpy's dot product of a few numbers does: a quarter of
+    numpy's cost per step, the same actions."""
+    if len(weight) != 1:
+        return lambda obs: weight @ obs + bias
+    first, *rest = weight[0].tolist()
+    offset = float(bias[0])
+
+    def act(obs: np.ndarray) -> np.ndarray:
+        head, *tail = obs.tolist()
+        total = first * head
+        for w, s in zip(rest, tail, strict=True):
+            total += w * s
+        return np.array((total + offset,))
+
+    return act
 
 
 @dataclass(frozen=True)

@@ -7,8 +7,9 @@ apart do not measure a change of the code. Here, for every method and robot of t
 job of seeds 1000, 1001, ... (``--seeds`` of them) runs through each tree's
 ``train.py -m experiment=bocsi_csato`` (with ``seeds_per_job``), the two trees' jobs at once, one
 core each, so that both share the machine alike. Reported per method and robot: the seconds of
-training in each tree (the runs' ``wall_time_s``), their ratio, and whether the runs agree on
-``episodes_to_solve``, ``episodes_to_converge`` and ``total_episodes``. The base commit runs in a
+training in each tree (the runs' ``wall_time_s``), their ratio, and whether the runs are the
+same: the same ``episodes_to_solve``, ``episodes_to_converge``, ``total_episodes``,
+``total_steps`` and ``final_eval_return`` (to the last bit). The base commit runs in a
 temporary git worktree (rlcore/bench.py). Results: ``benchmarks/bocsi_commits.{json,md}``, with
 the commit and machine.
 """
@@ -29,7 +30,7 @@ from rlcore.provenance import ROOT, git_commit, provenance
 METHODS = ("ql", "fd", "vp", "vp_plain", "ng", "ng_gaussian", "ea")
 ROBOTS = ("polecar", "cartpole")
 FIRST_SEED = 1000
-COMPARED = ("episodes_to_solve", "episodes_to_converge", "total_episodes")
+COMPARED = ("episodes_to_solve", "episodes_to_converge", "total_episodes", "total_steps", "final_eval_return")
 
 
 def start_job(tree: Path, method: str, robot: str, seeds: int, sweep_dir: Path) -> subprocess.Popen:
@@ -71,7 +72,7 @@ def main() -> None:
                 )
                 seconds = {"now": training_seconds(now), "base": training_seconds(base)}
                 rows.append({"method": method, "robot": robot, "seeds": sorted(now), "same": same, **seconds})
-                line = f"{robot} {method}: {seconds['now']:.1f} s, base {seconds['base']:.1f} s, same counts: {same}"
+                line = f"{robot} {method}: {seconds['now']:.1f} s, base {seconds['base']:.1f} s, same runs: {same}"
                 print(line, flush=True)
 
     totals = {name: sum(row[name] for row in rows) for name in ("now", "base")}
@@ -85,7 +86,7 @@ def main() -> None:
         "and robot, both trees' jobs at the same time, one core each. `python scripts/bench_bocsi_commits.py "
         f"--base {args.base} --seeds {args.seeds}`.",
         "",
-        f"| robot | method | seconds of training, {git_commit()} | {args.base} | ratio | same counts |",
+        f"| robot | method | seconds of training, {git_commit()} | {args.base} | ratio | same runs |",
         "|---|---|---|---|---|---|",
     ]
     for row in rows:

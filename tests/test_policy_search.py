@@ -40,6 +40,20 @@ def test_numpy_policy_matches_the_torch_module_with_the_same_flat_parameters(hid
     np.testing.assert_allclose(layout.forward(layout.layers(theta), obs), expected, rtol=1e-5, atol=1e-6)
 
 
+@pytest.mark.parametrize("action_dim", [1, 2])
+def test_linear_policy_acts_as_numpys_matrix_product(action_dim):
+    """One action sums in python floats (rlcore/rollout.py): the very numbers of numpy's product."""
+    rng = np.random.default_rng(3)
+    layout = PolicyLayout(obs_dim=4, action_dim=action_dim)
+    for _ in range(200):
+        theta = rng.normal(size=layout.size) * rng.uniform(0.1, 100)
+        ((weight, bias),) = layout.layers(theta)
+        obs = rng.normal(size=4).astype(np.float32)
+        action = layout.policy(theta)(obs)
+        assert action.shape == (action_dim,) and action.dtype == np.float64
+        np.testing.assert_array_equal(action, weight @ obs + bias)
+
+
 @pytest.mark.parametrize("workers", [2, 3])
 def test_batched_and_sequential_rollouts_give_identical_episodes(workers):
     """The population is split into interleaved shares: this process rolls out one, workers the rest."""
