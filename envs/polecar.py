@@ -122,7 +122,7 @@ class PoleCarEnv(MujocoEnv):
 
     def step(self, action):
         control = motor_command(action, self._controls)
-        self._ctrl[:] = control
+        self._ctrl.fill(control)
         mujoco.mj_step(self.model, self.data, nstep=self.frame_skip)
 
         x, y, theta, x_dot, theta_dot = self._state()
@@ -142,6 +142,6 @@ class PoleCarEnv(MujocoEnv):
         axis_x, axis_y, axis_z = self._pole_axis.tolist()
         heading_x, heading_y, _ = self._car_heading.tolist()
         theta = math.atan2(axis_x * heading_x + axis_y * heading_y, axis_z)
-        x, y = self._qpos[0], self._qpos[1]
-        x_dot, pitch_rate = self._qvel[0], self._qvel[4]  # the free joint's angular velocity about the car's y axis
-        return float(x), float(y), theta, float(x_dot), float(self._qvel[self._hinge_qvel] + pitch_rate)
+        qpos, qvel = self._qpos.tolist(), self._qvel.tolist()  # python floats: cheaper than numpy scalars
+        pitch_rate = qvel[4]  # the free joint's angular velocity about the car's y axis
+        return qpos[0], qpos[1], theta, qvel[0], qvel[self._hinge_qvel] + pitch_rate

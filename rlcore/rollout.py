@@ -134,6 +134,7 @@ def run_task(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
         sigma = np.asarray(exploration.sigma)
         if exploration.kind == "sde":
             exploration_matrix = noise_rng.standard_normal((layout.obs_dim, layout.action_dim)) * sigma
+            exploration_term = linear_policy(exploration_matrix.T, np.zeros(layout.action_dim))
 
     def act(obs: np.ndarray) -> np.ndarray:
         action = policy(obs)
@@ -141,7 +142,7 @@ def run_task(env: gym.Env, layout: PolicyLayout, task: RolloutTask) -> Episode:
             return action
         if exploration.kind == "gaussian":
             return action + sigma * noise_rng.standard_normal(layout.action_dim)
-        return action + exploration_matrix.T @ obs
+        return action + exploration_term(obs)
 
     observations, actions, rewards = [], [], []
 
