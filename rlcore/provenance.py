@@ -23,9 +23,10 @@ def git_commit() -> str:
         commit = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True, check=True
         ).stdout.strip()
-        # Results written by earlier benchmarks do not make the code dirty.
+        # Results written by earlier benchmarks and aggregations do not make the code dirty.
+        outputs = [":!benchmarks", ":(exclude,glob)experiments/**/results*", ":(exclude,glob)experiments/**/*.png"]
         dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!benchmarks"],
+            ["git", "status", "--porcelain", "--untracked-files=no", "--", ".", *outputs],
             cwd=ROOT,
             capture_output=True,
         )
