@@ -146,7 +146,7 @@ class CartPoleEnv(MujocoEnv):
         return self._observation_of(x, angle, wrap_angle(angle), x_dot, theta_dot)
 
     def _observation_of(self, x: float, angle: float, theta: float, x_dot: float, theta_dot: float) -> np.ndarray:
-        """The observation of the state; ``angle`` is the hinge's, ``theta`` it wrapped to [-pi, pi)."""
+        """The observation of the state; ``angle`` is the hinge's, ``theta`` the same angle in [-pi, pi)."""
         if self.observation == "sincos":
             return np.array((x, math.cos(angle), math.sin(angle), x_dot, theta_dot), dtype=np.float32)
         return np.array((x, theta, x_dot, theta_dot), dtype=np.float32)

@@ -89,8 +89,8 @@ class PolicyLayout:
 
 def linear_policy(weight: np.ndarray, bias: np.ndarray):
     """obs -> weight @ obs + bias. A policy of one action (the pole-balancing robots') sums in
-    python floats, left to right as numpy's dot product of a few numbers does: the same actions
-    for a third of numpy's cost (1.2 us a step against 3.8 on four inputs)."""
+    python floats, left to right as numpy's dot product of a few numbers does: the same actions,
+    1.2 us a step against numpy's 3.0-3.8 on four inputs."""
     if len(weight) != 1:
         return lambda obs: weight @ obs + bias
     first, *rest = weight[0].tolist()
