@@ -10,7 +10,7 @@ import torch
 
 from rlcore.algos.fd import regression_gradient
 from rlcore.networks import mlp
-from rlcore.rollout import Exploration, PolicyLayout, Rollouts, RolloutTask
+from rlcore.rollout import Exploration, PolicyLayout, Rollouts, RolloutTask, gaussian_exploration
 
 from .conftest import read_summary, train_in_process
 
@@ -52,6 +52,21 @@ def test_linear_policy_acts_as_numpys_matrix_product(action_dim):
         action = layout.policy(theta)(obs)
         assert action.shape == (action_dim,) and action.dtype == np.float64
         np.testing.assert_array_equal(action, weight @ obs + bias)
+
+
+@pytest.mark.parametrize("action_dim", [1, 2])
+def test_gaussian_exploration_adds_numpys_noise(action_dim):
+    """One action draws its noise in python floats (rlcore/rollout.py): the very numbers of
+    a + sigma * N(0, I) drawn by numpy from the same generator."""
+    layout = PolicyLayout(obs_dim=4, action_dim=action_dim)
+    policy = layout.policy(np.random.default_rng(0).normal(size=layout.size))
+    sigma = np.linspace(0.2, 0.7, action_dim)
+    explore = gaussian_exploration(policy, sigma, np.random.default_rng(7))
+    reference = np.random.default_rng(7)
+    for obs in np.random.default_rng(1).normal(size=(300, 4)).astype(np.float32):
+        action = explore(obs)
+        assert action.shape == (action_dim,) and action.dtype == np.float64
+        np.testing.assert_array_equal(action, policy(obs) + sigma * reference.standard_normal(action_dim))
 
 
 @pytest.mark.parametrize("workers", [2, 3])
