@@ -36,6 +36,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.core.override_parser.types import IntervalSweep, RangeSweep
 from hydra.errors import HydraException, MissingConfigException
+from hydra.plugins.sweeper import Sweeper
 from hydra.types import HydraContext, RunMode
 from omegaconf import DictConfig, OmegaConf, read_write
 from omegaconf.errors import OmegaConfBaseException
@@ -465,7 +466,18 @@ def preflight(argv: list[str]) -> DictConfig | None:
         fail(str(error))
     make_storage_dir(cfg.hydra)
     hydra_only = (args.cfg, args.info, args.config_path, args.config_name, args.config_dir, args.experimental_rerun)
-    return None if args.multirun or any(value is not None for value in hydra_only) else cfg
+    if any(value is not None for value in hydra_only):
+        return None
+    if args.multirun:
+        Sweeper.validate_batch_is_legal = combinations_checked_already
+        return None
+    return cfg
+
+
+def combinations_checked_already(sweeper: Sweeper, batch) -> None:
+    """Hydra's basic sweeper composes every job's config once more before it launches a batch,
+    one after the other in the main process: 30 of the 36 s before the first of the 112 jobs of
+    ``make bocsi-csato`` started. The preflight has composed and validated every combination."""
 
 
 def app_help(overrides: list[str]) -> str:
