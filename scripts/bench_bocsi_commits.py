@@ -25,7 +25,7 @@ import tempfile
 from pathlib import Path
 
 from rlcore.bench import checkout, count
-from rlcore.provenance import ROOT, git_commit, provenance
+from rlcore.provenance import ROOT, provenance
 
 METHODS = ("ql", "fd", "vp", "vp_plain", "ng", "ng_gaussian", "ea")
 ROBOTS = ("polecar", "cartpole")
@@ -80,13 +80,13 @@ def main() -> None:
     out = ROOT / "benchmarks"
     (out / "bocsi_commits.json").write_text(json.dumps(result, indent=2) + "\n")
     lines = [
-        f"# The Bocsi & Csato preset at {git_commit()} against {args.base}, side by side",
+        f"# The Bocsi & Csato preset at {result['commit']} against {args.base}, side by side",
         "",
         f"{result['machine']}; {result['date']}. Seeds {FIRST_SEED}-{FIRST_SEED + args.seeds - 1} per method "
         "and robot, both trees' jobs at the same time, one core each. `python scripts/bench_bocsi_commits.py "
         f"--base {args.base} --seeds {args.seeds}`.",
         "",
-        f"| robot | method | seconds of training, {git_commit()} | {args.base} | ratio | same runs |",
+        f"| robot | method | seconds of training, {result['commit']} | {args.base} | ratio | same runs |",
         "|---|---|---|---|---|---|",
     ]
     for row in rows:
